@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.16)
+project(walkvio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WALKVIO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WALKVIO_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(WalkvioTarget)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+if(WALKVIO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Library modules, in dependency order (design section 3). A module folder that
+# does not exist yet is skipped so the build order of the issues can be followed.
+set(WALKVIO_MODULES "core;imu;vision;legs;sim;eval;io;estimator" CACHE STRING
+  "Library modules to build (a developer may restrict the list while a module is being written)")
+foreach(module ${WALKVIO_MODULES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)
+    add_subdirectory(src/walkvio/${module})
+  endif()
+endforeach()
+
+add_subdirectory(apps)
+
+if(WALKVIO_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(WALKVIO_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+#pragma once
+// Each subcommand of the walkvio CLI lives in its own cmd_<name>.cpp and registers itself on the
+// root CLI11 app through one add<Name>Command function.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace walkvio::apps {
+
+/// A registered subcommand: its CLI11 node and the action run when it was selected.
+/// The action returns the process exit code (0 success, 1 runtime error).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command addEvalCommand(CLI::App& root);
+
+}  // namespace walkvio::apps

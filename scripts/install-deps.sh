@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package walk-vio needs to build, test and plot.
+# Run as root on a bare machine (or with sudo); safe to run again (idempotent).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git ca-certificates
+  libeigen3-dev          # linear algebra, SO3/SE3
+  libceres-dev           # sliding-window optimization
+  libopencv-dev          # KLT front end, image io, rendering helpers
+  liburdfdom-dev         # URDF parsing
+  liborocos-kdl-dev      # kinematic chains
+  libyaml-cpp-dev        # config files (io module only)
+  libcli11-dev           # command line
+  libspdlog-dev          # logging facade backend
+  nlohmann-json3-dev     # json output (stats, eval results)
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev       # benchmarks
+  python3 python3-matplotlib python3-numpy  # plots (eval --plots, bench figures)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,34 @@
+#pragma once
+// Trajectory files: TUM (`t[s] x y z qx qy qz qw`, body in world) and EuRoC ground truth
+// (`state_groundtruth_estimate0/data.csv`: t[ns], p, q (w first), v, b_g, b_a = 17 columns).
+
+#include <string>
+#include <vector>
+
+#include "walkvio/core/types.hpp"
+
+namespace walkvio::io {
+
+/// Reads a TUM trajectory. Rows: exactly 8 fields separated by spaces/tabs (commas tolerated).
+/// Throws ParseError naming file and line on a wrong column count, a non-numeric field, a
+/// quaternion that cannot be normalized, or stamps that are not strictly increasing.
+std::vector<StampedPose> readTumTrajectory(const std::string& path);
+
+/// Writes poses as TUM with 9 decimals on time and 9 on position, 12 on the quaternion.
+/// Throws walkvio::Error if the file cannot be written.
+void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>& poses);
+
+/// Reads a EuRoC ground-truth CSV (17 columns; 8-column pose-only files are accepted as well).
+/// Same validation as readTumTrajectory.
+std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path);
+
+/// Resolves what a user gives as a trajectory: a dataset folder (<dir>/mav0/state_groundtruth_estimate0
+/// /data.csv, <dir>/state_groundtruth_estimate0/data.csv) or a file. Throws ParseError if nothing
+/// readable is found.
+std::string resolveTrajectoryPath(const std::string& path_or_dir);
+
+/// Reads any supported trajectory (TUM or EuRoC CSV, or a dataset folder), telling the two formats
+/// apart by content: comma-separated rows with an integer first field are EuRoC.
+std::vector<StampedPose> readTrajectory(const std::string& path_or_dir);
+
+}  // namespace walkvio::io

@@ -1,0 +1,34 @@
+#pragma once
+// Locating ../shared/fixtures for tests. Tests that need a fixture call sharedDir() and
+// GTEST_SKIP() with a clear message when it is absent.
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace walkvio::testing {
+
+/// The shared folder: $WALKVIO_SHARED_DIR if set, else <repo>/../shared.
+inline std::filesystem::path sharedDir() {
+  if (const char* env = std::getenv("WALKVIO_SHARED_DIR")) return env;
+  return std::filesystem::path(WALKVIO_SOURCE_DIR).parent_path() / "shared";
+}
+
+inline std::filesystem::path fixturesDir() { return sharedDir() / "fixtures"; }
+
+/// A fresh empty temporary directory for one test, removed by the caller if wanted.
+inline std::filesystem::path makeTempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("walkvio_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace walkvio::testing
+
+#define WALKVIO_REQUIRE_FIXTURE(path)                                                   \
+  do {                                                                                  \
+    if (!std::filesystem::exists(path)) {                                               \
+      GTEST_SKIP() << "fixture " << (path) << " is absent (../shared/fixtures missing)"; \
+    }                                                                                   \
+  } while (false)
