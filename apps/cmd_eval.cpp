@@ -1,4 +1,5 @@
-// walkvio eval: trajectory evaluation as the rpg trajectory evaluation tool does it (design section 7).
+// walkvio eval: trajectory evaluation as the rpg trajectory evaluation tool does it (design section
+// 7).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -59,7 +60,7 @@ int runEval(const EvalArgs& args) {
     results.push_back(std::move(r));
   }
 
-  std::cout << eval::formatTable(gt_path, options, results);
+  std::cout << eval::formatTable(gt_path, options, results) << std::flush;
   if (!args.json.empty()) {
     std::ofstream out(args.json);
     if (!out) throw Error(args.json + ": cannot open for writing");
@@ -67,7 +68,8 @@ int runEval(const EvalArgs& args) {
     log::info("wrote {}", args.json);
   }
   if (!args.plots.empty()) {
-    for (const std::string& png : eval::writePlots(args.plots, std::filesystem::path(gt_path).stem().string(), results)) {
+    for (const std::string& png :
+         eval::writePlots(args.plots, std::filesystem::path(gt_path).stem().string(), results)) {
       log::info("wrote {}", png);
     }
   }

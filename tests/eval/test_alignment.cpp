@@ -38,8 +38,8 @@ TEST(Umeyama, RecoversAKnownSim3) {
 TEST(Umeyama, RecoversAKnownSe3AndYaw) {
   const Eigen::Vector3d t(-3.0, 4.0, 1.0);
   const Eigen::Matrix3d R = so3::exp(Eigen::Vector3d(-0.2, 0.4, 0.9));
-  const AlignmentResult se3 = umeyama(makeCloud(1.0, R, t, 30).gt, makeCloud(1.0, R, t, 30).est,
-                                      true, false);
+  const AlignmentResult se3 =
+      umeyama(makeCloud(1.0, R, t, 30).gt, makeCloud(1.0, R, t, 30).est, true, false);
   ASSERT_TRUE(se3.ok);
   EXPECT_LT((se3.alignment.R_gt_est - R).norm(), 1e-12);
   EXPECT_LT((se3.alignment.t_gt_est - t).norm(), 1e-12);
@@ -56,8 +56,8 @@ TEST(Umeyama, RecoversAKnownSe3AndYaw) {
 TEST(Umeyama, ReportsDegenerateInput) {
   Eigen::Matrix3Xd same(3, 5);
   same.setOnes();
-  EXPECT_FALSE(umeyama(same, same, false, false).ok);   // coincident points
-  EXPECT_FALSE(umeyama(same, same, true, true).ok);     // no horizontal extent
+  EXPECT_FALSE(umeyama(same, same, false, false).ok);  // coincident points
+  EXPECT_FALSE(umeyama(same, same, true, true).ok);    // no horizontal extent
   Eigen::Matrix3Xd line(3, 5);
   for (int i = 0; i < 5; ++i) line.col(i) = Eigen::Vector3d(i, 2.0 * i, 0.5 * i);
   const AlignmentResult r = umeyama(line, line, true, false);
@@ -99,8 +99,8 @@ TEST(AlignTrajectory, FirstFramesAndSinglePose) {
 }
 
 TEST(AlignmentType, ParsesNames) {
-  for (const auto type : {AlignmentType::kPosYaw, AlignmentType::kSe3, AlignmentType::kSim3,
-                          AlignmentType::kNone}) {
+  for (const auto type :
+       {AlignmentType::kPosYaw, AlignmentType::kSe3, AlignmentType::kSim3, AlignmentType::kNone}) {
     EXPECT_EQ(parseAlignmentType(toString(type)), type);
   }
   EXPECT_FALSE(parseAlignmentType("yaw"));

@@ -1,5 +1,6 @@
 // The evaluator must reproduce the rpg trajectory evaluation tool's own figures on real data:
-// 20 EuRoC MH_04 estimates (../shared/fixtures/rpg_euroc_mh04/reference_summary.csv), to 1e-6 relative.
+// 20 EuRoC MH_04 estimates (../shared/fixtures/rpg_euroc_mh04/reference_summary.csv), to 1e-6
+// relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,10 +110,11 @@ TEST(RpgReference, EurocCsvGroundTruthGivesTheSameAnswer) {
   {
     std::FILE* f = std::fopen((dir / "data.csv").c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fprintf(f, "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], "
-                    "q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], "
-                    "b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
-                    "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]\n");
+    std::fprintf(f,
+                 "#timestamp, p_RS_R_x [m], p_RS_R_y [m], p_RS_R_z [m], q_RS_w [], q_RS_x [], "
+                 "q_RS_y [], q_RS_z [], v_RS_R_x [m s^-1], v_RS_R_y [m s^-1], v_RS_R_z [m s^-1], "
+                 "b_w_RS_S_x [rad s^-1], b_w_RS_S_y [rad s^-1], b_w_RS_S_z [rad s^-1], "
+                 "b_a_RS_S_x [m s^-2], b_a_RS_S_y [m s^-2], b_a_RS_S_z [m s^-2]\n");
     for (const StampedPose& s : gt) {
       const auto& p = s.T_world_body.translation();
       const auto& q = s.T_world_body.quaternion();

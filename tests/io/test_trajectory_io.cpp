@@ -42,8 +42,8 @@ const char* kTumOk =
     "1403638158.2450969219 1.5 2 3 0 0 0.7071067811865476 0.7071067811865476\n";
 
 TEST(ReadTum, ParsesStampsExactlyAndNormalizesQuaternions) {
-  const auto poses = readTumTrajectory(writeFile(
-      "ok.txt", std::string(kTumOk) + "1403638158.3 0 0 0 0 0 0 2\n"));
+  const auto poses =
+      readTumTrajectory(writeFile("ok.txt", std::string(kTumOk) + "1403638158.3 0 0 0 0 0 0 2\n"));
   ASSERT_EQ(poses.size(), 3U);
   EXPECT_EQ(poses[0].t_ns, 1403638158195096970);
   EXPECT_NEAR(so3::yaw(poses[1].T_world_body.rotation()), M_PI / 2, 1e-12);
@@ -53,7 +53,8 @@ TEST(ReadTum, ParsesStampsExactlyAndNormalizesQuaternions) {
 TEST(ReadTum, RejectsMalformedRowsNamingFileAndLine) {
   const auto read = [](const std::string& p) { return readTumTrajectory(p); };
   const std::string head = "# header\n1.0 0 0 0 0 0 0 1\n";
-  expectParseError(read, writeFile("cols.txt", head + "2.0 0 0 0 0 0 1\n"), 3, "expected 8 columns");
+  expectParseError(read, writeFile("cols.txt", head + "2.0 0 0 0 0 0 1\n"), 3,
+                   "expected 8 columns");
   expectParseError(read, writeFile("nan.txt", head + "2.0 0 nan 0 0 0 0 1\n"), 3, "column 3");
   expectParseError(read, writeFile("text.txt", head + "2.0 0 0 abc 0 0 0 1\n"), 3, "not a number");
   expectParseError(read, writeFile("stamp.txt", head + "2.0s 0 0 0 0 0 0 1\n"), 3, "column 1");
@@ -75,7 +76,8 @@ TEST(ReadTum, MissingFileNamesTheFile) {
 TEST(ReadEuroc, Parses17ColumnsWithWFirstQuaternion) {
   const std::string path = writeFile(
       "gt.csv",
-      "#timestamp, p_x, p_y, p_z, q_w, q_x, q_y, q_z, v_x, v_y, v_z, bw_x, bw_y, bw_z, ba_x, ba_y, ba_z\n"
+      "#timestamp, p_x, p_y, p_z, q_w, q_x, q_y, q_z, v_x, v_y, v_z, bw_x, bw_y, bw_z, ba_x, ba_y, "
+      "ba_z\n"
       "1403636579758555392,4.688,-1.786,0.783,0.534,-0.153,-0.827,-0.082,-0.027,0.033,-0.801,"
       "-0.0023,0.0249,0.0817,-0.0236,0.1218,0.0752\n"
       "1403636579763555584,4.688,-1.786,0.779,0.534,-0.153,-0.827,-0.082,-0.028,0.035,-0.802,"

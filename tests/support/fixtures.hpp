@@ -26,9 +26,9 @@ inline std::filesystem::path makeTempDir(const std::string& name) {
 
 }  // namespace walkvio::testing
 
-#define WALKVIO_REQUIRE_FIXTURE(path)                                                   \
-  do {                                                                                  \
-    if (!std::filesystem::exists(path)) {                                               \
+#define WALKVIO_REQUIRE_FIXTURE(path)                                                    \
+  do {                                                                                   \
+    if (!std::filesystem::exists(path)) {                                                \
       GTEST_SKIP() << "fixture " << (path) << " is absent (../shared/fixtures missing)"; \
-    }                                                                                   \
+    }                                                                                    \
   } while (false)

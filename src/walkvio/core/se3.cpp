@@ -18,8 +18,6 @@ Se3 Se3::inverse() const {
   return Se3(q_inv, -(q_inv * t_));
 }
 
-Se3 Se3::operator*(const Se3& T_b_c) const {
-  return Se3(q_ * T_b_c.q_, q_ * T_b_c.t_ + t_);
-}
+Se3 Se3::operator*(const Se3& T_b_c) const { return Se3(q_ * T_b_c.q_, q_ * T_b_c.t_ + t_); }
 
 }  // namespace walkvio

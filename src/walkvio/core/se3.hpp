@@ -12,7 +12,8 @@ class Se3 {
   Se3() : q_(Eigen::Quaterniond::Identity()), t_(Eigen::Vector3d::Zero()) {}
   /// q is normalized on construction.
   Se3(const Eigen::Quaterniond& q, const Eigen::Vector3d& t) : q_(q.normalized()), t_(t) {}
-  Se3(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) : q_(Eigen::Quaterniond(R).normalized()), t_(t) {}
+  Se3(const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+      : q_(Eigen::Quaterniond(R).normalized()), t_(t) {}
 
   static Se3 identity() { return Se3(); }
   /// From a 4x4 homogeneous matrix (its rotation block must be orthonormal).

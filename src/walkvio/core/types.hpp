@@ -22,8 +22,9 @@ inline const std::array<std::string, kNumLegs>& legNames() {
 /// One IMU sample in the body (= IMU) frame.
 struct ImuSample {
   TimeNs t_ns = 0;
-  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();   ///< omega_body (angular rate)
-  Eigen::Vector3d accel_m_s2 = Eigen::Vector3d::Zero();  ///< specific force in body: R_w_b^T (a_w - g_w)
+  Eigen::Vector3d gyro_rad_s = Eigen::Vector3d::Zero();  ///< omega_body (angular rate)
+  Eigen::Vector3d accel_m_s2 =
+      Eigen::Vector3d::Zero();  ///< specific force in body: R_w_b^T (a_w - g_w)
 };
 
 /// Joint encoder readings, in the robot config's joint order (12 for a quadruped).

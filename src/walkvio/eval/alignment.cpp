@@ -17,10 +17,14 @@ std::optional<AlignmentType> parseAlignmentType(std::string_view name) {
 
 std::string toString(AlignmentType type) {
   switch (type) {
-    case AlignmentType::kPosYaw: return "posyaw";
-    case AlignmentType::kSe3: return "se3";
-    case AlignmentType::kSim3: return "sim3";
-    case AlignmentType::kNone: return "none";
+    case AlignmentType::kPosYaw:
+      return "posyaw";
+    case AlignmentType::kSe3:
+      return "se3";
+    case AlignmentType::kSim3:
+      return "sim3";
+    case AlignmentType::kNone:
+      return "none";
   }
   return "unknown";
 }
@@ -90,8 +94,7 @@ AlignmentResult alignTrajectory(const std::vector<Eigen::Vector3d>& p_est,
                                 const std::vector<Eigen::Matrix3d>& R_gt, AlignmentType type,
                                 int num_frames) {
   const std::size_t n_total = p_est.size();
-  if (n_total == 0 || p_gt.size() != n_total || R_est.size() != n_total ||
-      R_gt.size() != n_total) {
+  if (n_total == 0 || p_gt.size() != n_total || R_est.size() != n_total || R_gt.size() != n_total) {
     return failure("align: need matched, non-empty estimate and ground truth");
   }
   if (type == AlignmentType::kNone) {
@@ -100,8 +103,9 @@ AlignmentResult alignTrajectory(const std::vector<Eigen::Vector3d>& p_est,
     return r;
   }
   if (num_frames == 0 || num_frames < -1) return failure("align: num_frames must be -1 or >= 1");
-  const std::size_t n =
-      num_frames < 0 ? n_total : std::min<std::size_t>(n_total, static_cast<std::size_t>(num_frames));
+  const std::size_t n = num_frames < 0
+                            ? n_total
+                            : std::min<std::size_t>(n_total, static_cast<std::size_t>(num_frames));
 
   if (n == 1 && type != AlignmentType::kSim3) {
     // Single-pose alignment: rotate so the first orientations agree (yaw only for posyaw).

@@ -1,7 +1,7 @@
 #pragma once
 // Trajectory alignment p_gt ~= s R p_est + t (Umeyama 1991), as the rpg trajectory evaluation tool
-// does it: `posyaw` (4 DoF: yaw about gravity + translation, s = 1), `se3` (s = 1), `sim3`, or `none`,
-// estimated from all matched frames or from the first N.
+// does it: `posyaw` (4 DoF: yaw about gravity + translation, s = 1), `se3` (s = 1), `sim3`, or
+// `none`, estimated from all matched frames or from the first N.
 
 #include <Eigen/Core>
 #include <optional>

@@ -1,8 +1,8 @@
 #pragma once
 // Greedy one-to-one timestamp association (TUM / rpg tool): every pair (a, b) of an estimate stamp
-// and a ground-truth stamp with |t_a - (t_b + offset)| < max_dt is a candidate; candidates are taken
-// closest first (ties: lower estimate index, then lower ground-truth index) while neither side is
-// used yet.
+// and a ground-truth stamp with |t_a - (t_b + offset)| < max_dt is a candidate; candidates are
+// taken closest first (ties: lower estimate index, then lower ground-truth index) while neither
+// side is used yet.
 
 #include <cstddef>
 #include <utility>

@@ -1,8 +1,8 @@
 #pragma once
-// PNG plots of evaluation results, drawn by matplotlib (Debian's python3-matplotlib): top view of the
-// aligned trajectories against ground truth, and relative-error boxplots per sub-trajectory length.
-// The plotting script is compiled into the library and run with the Python interpreter named by
-// $WALKVIO_PYTHON, else /usr/bin/python3, else python3 on PATH.
+// PNG plots of evaluation results, drawn by matplotlib (Debian's python3-matplotlib): top view of
+// the aligned trajectories against ground truth, and relative-error boxplots per sub-trajectory
+// length. The plotting script is compiled into the library and run with the Python interpreter
+// named by $WALKVIO_PYTHON, else /usr/bin/python3, else python3 on PATH.
 
 #include <string>
 #include <vector>

@@ -1,13 +1,14 @@
 #pragma once
-// Relative (odometry) error over sub-trajectories, as the rpg trajectory evaluation tool computes it
-// (Zhang & Scaramuzza 2018, "initial pose" method):
+// Relative (odometry) error over sub-trajectories, as the rpg trajectory evaluation tool computes
+// it (Zhang & Scaramuzza 2018, "initial pose" method):
 //  - sub-trajectory lengths: pct * (length of the raw ground truth), truncated to 2 decimals,
 //    pct = 10, 20, 30, 40, 50 %;
 //  - for each matched pose i, the end pose j is the first index >= i whose travelled ground-truth
 //    distance (over matched poses) is closest to dist_i + L, accepted when |error| < 0.2 L;
 //  - error pose E = R_j (T_gt_ij^-1 T_est_ij) R_j^T (rotation-only conjugation with the estimate's
 //    orientation at j; T_est_ij translation scaled by the alignment scale);
-//  - reported: |t_E| [m], |t_E| / L * 100 [%], |yaw(E)| and sqrt(pitch^2 + roll^2) (z-y-x Euler) [deg],
+//  - reported: |t_E| [m], |t_E| / L * 100 [%], |yaw(E)| and sqrt(pitch^2 + roll^2) (z-y-x Euler)
+//  [deg],
 //    angle(E) [deg], angle(E) / L [deg/m].
 // Reproduced faithfully, including one quirk of the tool: the comparison list skips start poses
 // without a valid end pose and is then enumerated densely, so after a skip the start index is the

@@ -22,15 +22,15 @@ std::string pad(const std::string& s, std::size_t width) {
 }
 
 nlohmann::json toJson(const Statistics& s) {
-  return {{"rmse", s.rmse}, {"mean", s.mean},   {"median", s.median},         {"std", s.std},
-          {"min", s.min},   {"max", s.max},     {"num_samples", s.num_samples}};
+  return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median},          {"std", s.std},
+          {"min", s.min},   {"max", s.max},   {"num_samples", s.num_samples}};
 }
 
 std::string alignDescription(const EvalOptions& options) {
-  return toString(options.align) + (options.align_num_frames < 0
-                                        ? std::string(" (all frames)")
-                                        : " (first " + std::to_string(options.align_num_frames) +
-                                              " frames)");
+  return toString(options.align) +
+         (options.align_num_frames < 0
+              ? std::string(" (all frames)")
+              : " (first " + std::to_string(options.align_num_frames) + " frames)");
 }
 
 }  // namespace
@@ -39,13 +39,13 @@ std::string formatTable(const std::string& gt_file, const EvalOptions& options,
                         const std::vector<LabeledResult>& results) {
   std::ostringstream out;
   const double gt_length = results.empty() ? 0.0 : results.front().result.gt_length_m;
-  out << "ground truth: " << gt_file << "  (length " << fixed(gt_length, 3)
-      << " m), alignment " << alignDescription(options) << "\n";
+  out << "ground truth: " << gt_file << "  (length " << fixed(gt_length, 3) << " m), alignment "
+      << alignDescription(options) << "\n";
   std::size_t label_width = 8;
   for (const auto& r : results) label_width = std::max(label_width, r.label.size() + 2);
-  out << pad("estimate", label_width) << pad("matched", 9) << pad("rmse[m]", 10)
-      << pad("mean", 10) << pad("median", 10) << pad("std", 10) << pad("min", 10)
-      << pad("max", 10) << pad("rot[deg]", 10);
+  out << pad("estimate", label_width) << pad("matched", 9) << pad("rmse[m]", 10) << pad("mean", 10)
+      << pad("median", 10) << pad("std", 10) << pad("min", 10) << pad("max", 10)
+      << pad("rot[deg]", 10);
   if (!results.empty()) {
     for (const auto& rel : results.front().result.relative) {
       out << pad("RE@" + fixed(rel.errors.distance_m, 2) + "m[%]", 15);
@@ -56,13 +56,11 @@ std::string formatTable(const std::string& gt_file, const EvalOptions& options,
     const EvalResult& e = r.result;
     out << pad(r.label, label_width) << pad(std::to_string(e.n_matched), 9)
         << pad(fixed(e.ate_trans_m.rmse, 4), 10) << pad(fixed(e.ate_trans_m.mean, 4), 10)
-        << pad(fixed(e.ate_trans_m.median, 4), 10)
-        << pad(fixed(e.ate_trans_m.std, 4), 10) << pad(fixed(e.ate_trans_m.min, 4), 10)
-        << pad(fixed(e.ate_trans_m.max, 4), 10)
+        << pad(fixed(e.ate_trans_m.median, 4), 10) << pad(fixed(e.ate_trans_m.std, 4), 10)
+        << pad(fixed(e.ate_trans_m.min, 4), 10) << pad(fixed(e.ate_trans_m.max, 4), 10)
         << pad(fixed(e.ate_rot_deg.rmse, 3), 10);
     for (const auto& rel : e.relative) {
-      out << pad(rel.trans_perc.num_samples == 0 ? std::string("-")
-                                                 : fixed(rel.trans_perc.mean, 3),
+      out << pad(rel.trans_perc.num_samples == 0 ? std::string("-") : fixed(rel.trans_perc.mean, 3),
                  15);
     }
     out << "\n";
@@ -92,12 +90,12 @@ std::string formatJson(const std::string& gt_file, const EvalOptions& options,
     j["ate_trans_m"] = toJson(e.ate_trans_m);
     j["ate_rot_deg"] = toJson(e.ate_rot_deg);
     const Eigen::Matrix3d& R = e.alignment.R_gt_est;
-    j["alignment"] = {{"scale", e.alignment.scale},
-                      {"R_gt_est", {{R(0, 0), R(0, 1), R(0, 2)},
-                                    {R(1, 0), R(1, 1), R(1, 2)},
-                                    {R(2, 0), R(2, 1), R(2, 2)}}},
-                      {"t_gt_est", {e.alignment.t_gt_est.x(), e.alignment.t_gt_est.y(),
-                                    e.alignment.t_gt_est.z()}}};
+    j["alignment"] = {
+        {"scale", e.alignment.scale},
+        {"R_gt_est",
+         {{R(0, 0), R(0, 1), R(0, 2)}, {R(1, 0), R(1, 1), R(1, 2)}, {R(2, 0), R(2, 1), R(2, 2)}}},
+        {"t_gt_est",
+         {e.alignment.t_gt_est.x(), e.alignment.t_gt_est.y(), e.alignment.t_gt_est.z()}}};
     nlohmann::json rel = nlohmann::json::array();
     for (const auto& s : e.relative) {
       rel.push_back({{"distance_m", s.errors.distance_m},

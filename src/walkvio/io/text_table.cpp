@@ -64,9 +64,15 @@ std::vector<TableRow> readTable(const std::string& path, Separator separator) {
     TableRow row;
     row.line = number;
     switch (separator) {
-      case Separator::kComma: row.fields = splitComma(trimmed); break;
-      case Separator::kWhitespace: row.fields = splitWhitespace(trimmed, false); break;
-      case Separator::kCommaOrWhitespace: row.fields = splitWhitespace(trimmed, true); break;
+      case Separator::kComma:
+        row.fields = splitComma(trimmed);
+        break;
+      case Separator::kWhitespace:
+        row.fields = splitWhitespace(trimmed, false);
+        break;
+      case Separator::kCommaOrWhitespace:
+        row.fields = splitWhitespace(trimmed, true);
+        break;
     }
     rows.push_back(std::move(row));
   }

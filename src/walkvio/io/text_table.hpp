@@ -28,8 +28,8 @@ std::vector<TableRow> readTable(const std::string& path, Separator separator);
 /// The first line of the file if it is a '#' comment (a header), without the '#'; else empty.
 std::string readHeaderComment(const std::string& path);
 
-/// Field parsers: throw ParseError(file, line, "column <c> ('<text>'): ...") on anything that is not a
-/// complete finite number. `column` is 1-based.
+/// Field parsers: throw ParseError(file, line, "column <c> ('<text>'): ...") on anything that is
+/// not a complete finite number. `column` is 1-based.
 double parseDouble(const std::string& field, const std::string& file, std::size_t line,
                    std::size_t column);
 std::int64_t parseInt64(const std::string& field, const std::string& file, std::size_t line,

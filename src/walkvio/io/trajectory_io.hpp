@@ -22,9 +22,9 @@ void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>&
 /// Same validation as readTumTrajectory.
 std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path);
 
-/// Resolves what a user gives as a trajectory: a dataset folder (<dir>/mav0/state_groundtruth_estimate0
-/// /data.csv, <dir>/state_groundtruth_estimate0/data.csv) or a file. Throws ParseError if nothing
-/// readable is found.
+/// Resolves what a user gives as a trajectory: a dataset folder
+/// (<dir>/mav0/state_groundtruth_estimate0 /data.csv, <dir>/state_groundtruth_estimate0/data.csv)
+/// or a file. Throws ParseError if nothing readable is found.
 std::string resolveTrajectoryPath(const std::string& path_or_dir);
 
 /// Reads any supported trajectory (TUM or EuRoC CSV, or a dataset folder), telling the two formats
