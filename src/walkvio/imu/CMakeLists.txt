@@ -1,0 +1,3 @@
+walkvio_add_library(imu
+  SOURCES preintegration.cpp
+  PUBLIC_DEPS walkvio::core)

@@ -1,0 +1,137 @@
+#include "walkvio/imu/preintegration.hpp"
+
+#include <cmath>
+
+#include "walkvio/core/so3.hpp"
+
+namespace walkvio::imu {
+
+Preintegration::Preintegration(const ImuSample& first, const Eigen::Vector3d& accel_bias,
+                               const Eigen::Vector3d& gyro_bias, const ImuNoise& noise)
+    : noise_(noise), accel_bias_(accel_bias), gyro_bias_(gyro_bias), samples_{first} {
+  reset();
+}
+
+void Preintegration::reset() {
+  delta_t_s_ = 0.0;
+  delta_p_.setZero();
+  delta_v_.setZero();
+  delta_q_.setIdentity();
+  jacobian_.setIdentity();
+  covariance_.setZero();
+}
+
+IntegrateStatus Preintegration::integrate(const ImuSample& sample) {
+  if (!sample.gyro_rad_s.allFinite() || !sample.accel_m_s2.allFinite()) {
+    return IntegrateStatus::kNonFinite;
+  }
+  if (sample.t_ns <= samples_.back().t_ns) return IntegrateStatus::kNonIncreasingTime;
+  propagate(samples_.back(), sample);
+  samples_.push_back(sample);
+  return IntegrateStatus::kOk;
+}
+
+void Preintegration::repropagate(const Eigen::Vector3d& accel_bias,
+                                 const Eigen::Vector3d& gyro_bias) {
+  accel_bias_ = accel_bias;
+  gyro_bias_ = gyro_bias;
+  reset();
+  for (std::size_t k = 1; k < samples_.size(); ++k) propagate(samples_[k - 1], samples_[k]);
+}
+
+bool Preintegration::needsRepropagation(const Eigen::Vector3d& accel_bias,
+                                        const Eigen::Vector3d& gyro_bias, double accel_threshold,
+                                        double gyro_threshold) const {
+  return (accel_bias - accel_bias_).norm() > accel_threshold ||
+         (gyro_bias - gyro_bias_).norm() > gyro_threshold;
+}
+
+void Preintegration::propagate(const ImuSample& from, const ImuSample& to) {
+  using so3::hat;
+  const double dt = nsToSeconds(to.t_ns - from.t_ns);
+  const Eigen::Vector3d a0 = from.accel_m_s2 - accel_bias_;
+  const Eigen::Vector3d a1 = to.accel_m_s2 - accel_bias_;
+  const Eigen::Vector3d w = 0.5 * (from.gyro_rad_s + to.gyro_rad_s) - gyro_bias_;
+
+  const Eigen::Matrix3d R0 = delta_q_.toRotationMatrix();
+  const Eigen::Quaterniond q1 = (delta_q_ * so3::expQuat(w * dt)).normalized();
+  const Eigen::Matrix3d R1 = q1.toRotationMatrix();
+  const Eigen::Vector3d acc = 0.5 * (R0 * a0 + R1 * a1);
+
+  // Linearization: dtheta' = A dtheta + B db_g, A = Exp(w dt)^T, B = -J_r(w dt) dt.
+  const Eigen::Matrix3d A = so3::exp(w * dt).transpose();
+  const Eigen::Matrix3d Jr_dt = so3::rightJacobian(w * dt) * dt;
+  const Eigen::Matrix3d B = -Jr_dt;
+  // Sensitivity of the averaged acceleration to the error states.
+  const Eigen::Matrix3d dacc_dtheta = -0.5 * (R0 * hat(a0) + R1 * hat(a1) * A);
+  const Eigen::Matrix3d dacc_dba = -0.5 * (R0 + R1);
+  const Eigen::Matrix3d dacc_dbg = -0.5 * R1 * hat(a1) * B;
+  const double half_dt2 = 0.5 * dt * dt;
+
+  Matrix15d F = Matrix15d::Identity();
+  F.block<3, 3>(kP, kR) = half_dt2 * dacc_dtheta;
+  F.block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
+  F.block<3, 3>(kP, kBa) = half_dt2 * dacc_dba;
+  F.block<3, 3>(kP, kBg) = half_dt2 * dacc_dbg;
+  F.block<3, 3>(kR, kR) = A;
+  F.block<3, 3>(kR, kBg) = B;
+  F.block<3, 3>(kV, kR) = dt * dacc_dtheta;
+  F.block<3, 3>(kV, kBa) = dt * dacc_dba;
+  F.block<3, 3>(kV, kBg) = dt * dacc_dbg;
+
+  // Noise inputs [n_a, n_g, n_ba, n_bg] over the interval.
+  Eigen::Matrix<double, 15, 12> G = Eigen::Matrix<double, 15, 12>::Zero();
+  const Eigen::Matrix3d dacc_dna = 0.5 * (R0 + R1);
+  const Eigen::Matrix3d dacc_dng = -0.5 * R1 * hat(a1) * Jr_dt;
+  G.block<3, 3>(kP, 0) = half_dt2 * dacc_dna;
+  G.block<3, 3>(kP, 3) = half_dt2 * dacc_dng;
+  G.block<3, 3>(kR, 3) = Jr_dt;
+  G.block<3, 3>(kV, 0) = dt * dacc_dna;
+  G.block<3, 3>(kV, 3) = dt * dacc_dng;
+  G.block<3, 3>(kBa, 6) = Eigen::Matrix3d::Identity();
+  G.block<3, 3>(kBg, 9) = Eigen::Matrix3d::Identity();
+  Eigen::Matrix<double, 12, 1> q_diag;
+  const double sa2 = noise_.accel_noise_density * noise_.accel_noise_density / dt;
+  const double sg2 = noise_.gyro_noise_density * noise_.gyro_noise_density / dt;
+  const double sba2 = noise_.accel_random_walk * noise_.accel_random_walk * dt;
+  const double sbg2 = noise_.gyro_random_walk * noise_.gyro_random_walk * dt;
+  q_diag << sa2, sa2, sa2, sg2, sg2, sg2, sba2, sba2, sba2, sbg2, sbg2, sbg2;
+
+  jacobian_ = F * jacobian_;
+  covariance_ = F * covariance_ * F.transpose() + G * q_diag.asDiagonal() * G.transpose();
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
+
+  delta_p_ += delta_v_ * dt + half_dt2 * acc;
+  delta_v_ += acc * dt;
+  delta_q_ = q1;
+  delta_t_s_ += dt;
+}
+
+Eigen::Vector3d Preintegration::correctedDeltaP(const Eigen::Vector3d& accel_bias,
+                                                const Eigen::Vector3d& gyro_bias) const {
+  return delta_p_ + jacobian_.block<3, 3>(kP, kBa) * (accel_bias - accel_bias_) +
+         jacobian_.block<3, 3>(kP, kBg) * (gyro_bias - gyro_bias_);
+}
+
+Eigen::Vector3d Preintegration::correctedDeltaV(const Eigen::Vector3d& accel_bias,
+                                                const Eigen::Vector3d& gyro_bias) const {
+  return delta_v_ + jacobian_.block<3, 3>(kV, kBa) * (accel_bias - accel_bias_) +
+         jacobian_.block<3, 3>(kV, kBg) * (gyro_bias - gyro_bias_);
+}
+
+Eigen::Quaterniond Preintegration::correctedDeltaQ(const Eigen::Vector3d& gyro_bias) const {
+  return (delta_q_ * so3::expQuat(jacobian_.block<3, 3>(kR, kBg) * (gyro_bias - gyro_bias_)))
+      .normalized();
+}
+
+ImuSample interpolate(const ImuSample& a, const ImuSample& b, TimeNs t_ns) {
+  ImuSample s;
+  s.t_ns = t_ns;
+  const double span = static_cast<double>(b.t_ns - a.t_ns);
+  const double alpha = span > 0.0 ? static_cast<double>(t_ns - a.t_ns) / span : 0.0;
+  s.gyro_rad_s = (1.0 - alpha) * a.gyro_rad_s + alpha * b.gyro_rad_s;
+  s.accel_m_s2 = (1.0 - alpha) * a.accel_m_s2 + alpha * b.accel_m_s2;
+  return s;
+}
+
+}  // namespace walkvio::imu

@@ -1,0 +1,3 @@
+walkvio_add_test(test_imu
+  SOURCES test_preintegration.cpp
+  DEPS walkvio::imu)
