@@ -1,0 +1,85 @@
+#pragma once
+// Reprojection factors of a feature with inverse depth lambda, anchored in the camera `a` of frame
+// i where it was first seen at normalized image coordinates x_i = (u, v, 1), observed by camera `o`
+// of frame j at x_j (VINS-Fusion's parametrization). Frames: world, body i / j, cameras via the
+// extrinsics T_body_cam. Time offset td (camera stamp + td = IMU time) moves each observation along
+// its image velocity: x(td) = x - (td - td_obs) vel.
+//   P_a  = x_i(td) / lambda                                  point in camera a of frame i
+//   P_w  = T_world_body_i T_body_cam_a P_a
+//   P_o  = (T_world_body_j T_body_cam_o)^-1 P_w               point in camera o of frame j
+//   r    = sqrt_info (P_o.xy / P_o.z - x_j(td).xy)            2-dim, normalized image plane
+// Three factors (parameter blocks in order, sizes in brackets; poses and extrinsics on the
+// PoseManifold):
+//   TwoFrameOneCam  pose_i [7], pose_j [7], T_body_cam [7], lambda [1], td [1]      (a = o)
+//   TwoFrameTwoCam  pose_i [7], pose_j [7], T_body_cam_a [7], T_body_cam_o [7], lambda [1], td [1]
+//   OneFrameTwoCam  T_body_cam_a [7], T_body_cam_o [7], lambda [1], td [1]           (i = j,
+//   stereo)
+
+#include <ceres/sized_cost_function.h>
+
+#include <Eigen/Core>
+
+#include "walkvio/core/se3.hpp"
+
+namespace walkvio::estimator {
+
+/// One observation pair of a feature.
+struct FeatureObservationPair {
+  Eigen::Vector3d x_i;  ///< normalized coordinates in the anchor camera, z = 1
+  Eigen::Vector3d x_j;  ///< normalized coordinates in the observing camera, z = 1
+  Eigen::Vector2d velocity_i = Eigen::Vector2d::Zero();  ///< d(x_i)/dt [1/s]
+  Eigen::Vector2d velocity_j = Eigen::Vector2d::Zero();
+  double td_i_s = 0.0;  ///< td used when x_i was recorded [s]
+  double td_j_s = 0.0;
+  Eigen::Matrix2d sqrt_information = Eigen::Matrix2d::Identity();  ///< e.g. (focal / sigma_px) I
+};
+
+/// Jacobians of the weighted residual w.r.t. the tangent of each block.
+struct ReprojectionJacobians {
+  Eigen::Matrix<double, 2, 6> pose_i;
+  Eigen::Matrix<double, 2, 6> pose_j;
+  Eigen::Matrix<double, 2, 6> cam_a;
+  Eigen::Matrix<double, 2, 6> cam_o;
+  Eigen::Vector2d inverse_depth;
+  Eigen::Vector2d td;
+};
+
+/// The weighted residual and, if J is not null, its Jacobians. Returns false (and leaves r
+/// unusable) when the point is behind the observing camera or lambda is not positive.
+bool reprojectionResidual(const FeatureObservationPair& obs, const Se3& T_world_body_i,
+                          const Se3& T_world_body_j, const Se3& T_body_cam_a,
+                          const Se3& T_body_cam_o, double inverse_depth, double td_s,
+                          Eigen::Vector2d* r, ReprojectionJacobians* J = nullptr);
+
+class ReprojectionTwoFrameOneCamFactor final : public ceres::SizedCostFunction<2, 7, 7, 7, 1, 1> {
+ public:
+  explicit ReprojectionTwoFrameOneCamFactor(const FeatureObservationPair& obs) : obs_(obs) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  FeatureObservationPair obs_;
+};
+
+class ReprojectionTwoFrameTwoCamFactor final
+    : public ceres::SizedCostFunction<2, 7, 7, 7, 7, 1, 1> {
+ public:
+  explicit ReprojectionTwoFrameTwoCamFactor(const FeatureObservationPair& obs) : obs_(obs) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  FeatureObservationPair obs_;
+};
+
+class ReprojectionOneFrameTwoCamFactor final : public ceres::SizedCostFunction<2, 7, 7, 1, 1> {
+ public:
+  explicit ReprojectionOneFrameTwoCamFactor(const FeatureObservationPair& obs) : obs_(obs) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  FeatureObservationPair obs_;
+};
+
+}  // namespace walkvio::estimator

@@ -1,0 +1,8 @@
+walkvio_add_test(test_estimator
+  SOURCES
+    test_pose_manifold.cpp
+    test_imu_factor.cpp
+    test_reprojection_factor.cpp
+    test_marginalization.cpp
+  DEPS walkvio::estimator)
+target_include_directories(test_estimator PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
