@@ -1,14 +1,9 @@
 find_package(CLI11 REQUIRED)
-set(WALKVIO_COMMAND_SOURCES main.cpp)
-if(TARGET walkvio_eval AND TARGET walkvio_io)
-  list(APPEND WALKVIO_COMMAND_SOURCES cmd_eval.cpp)
-endif()
-add_executable(walkvio ${WALKVIO_COMMAND_SOURCES})
-target_link_libraries(walkvio PRIVATE walkvio::core CLI11::CLI11)
-foreach(module eval io sim)
-  if(TARGET walkvio_${module})
-    target_link_libraries(walkvio PRIVATE walkvio::${module})
-  endif()
-endforeach()
-target_compile_definitions(walkvio PRIVATE WALKVIO_VERSION="${PROJECT_VERSION}")
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(walkvio main.cpp cmd_eval.cpp cmd_sim.cpp cmd_run.cpp)
+target_link_libraries(walkvio PRIVATE
+  walkvio::core walkvio::eval walkvio::io walkvio::sim walkvio::estimator
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(walkvio PRIVATE WALKVIO_VERSION="${PROJECT_VERSION}"
+  WALKVIO_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 walkvio_target_settings(walkvio)

@@ -15,5 +15,7 @@ struct Command {
 };
 
 Command addEvalCommand(CLI::App& root);
+Command addSimCommand(CLI::App& root);
+Command addRunCommand(CLI::App& root);
 
 }  // namespace walkvio::apps

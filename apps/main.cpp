@@ -1,5 +1,6 @@
 // walkvio: the command-line front end (design section 6). Thin: parses flags, calls the library.
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -11,6 +12,9 @@
 int main(int argc, char** argv) {
   using walkvio::apps::Command;
   walkvio::log::logToStderr();
+  // Ceres logs through glog: keep its per-step warnings (a trial step that puts a point behind a
+  // camera is rejected, as intended) off the terminal.
+  FLAGS_minloglevel = google::GLOG_ERROR;
   CLI::App root{"walk-vio: stereo visual-inertial-leg odometry for legged robots", "walkvio"};
   root.set_version_flag("--version", std::string("walkvio ") + WALKVIO_VERSION);
   root.require_subcommand(1);
@@ -20,6 +24,8 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   commands.push_back(walkvio::apps::addEvalCommand(root));
+  commands.push_back(walkvio::apps::addSimCommand(root));
+  commands.push_back(walkvio::apps::addRunCommand(root));
 
   try {
     root.parse(argc, argv);

@@ -6,3 +6,10 @@ walkvio_add_test(test_estimator
     test_marginalization.cpp
   DEPS walkvio::estimator)
 target_include_directories(test_estimator PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
+
+if(TARGET walkvio_eval)
+  walkvio_add_test(test_estimator_synthetic
+    SOURCES test_estimator_synthetic.cpp
+    DEPS walkvio::estimator walkvio::eval)
+  target_include_directories(test_estimator_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
+endif()

@@ -13,17 +13,22 @@ namespace walkvio::testing {
 
 struct Scenario {
   double r = 3.8, w = 0.4 / 3.8, h = 0.5, A = 0.01, W = 2.0 * M_PI * 1.8, phi = 0.03, th = 0.02;
+  double B = 0.0, V = 2.0 * M_PI * 0.9;  ///< horizontal sway [m], [rad/s]
   Eigen::Vector3d g_world{0.0, 0.0, -9.81};
 
   Eigen::Vector3d p(double t) const {
-    return {r * std::cos(w * t), r * std::sin(w * t), h + A * std::sin(W * t)};
+    return Eigen::Vector3d(r * std::cos(w * t), r * std::sin(w * t), h + A * std::sin(W * t)) +
+           B * Eigen::Vector3d(std::sin(V * t), std::cos(V * t + 0.3), 0.0);
   }
   Eigen::Vector3d v(double t) const {
-    return {-r * w * std::sin(w * t), r * w * std::cos(w * t), A * W * std::cos(W * t)};
+    return Eigen::Vector3d(-r * w * std::sin(w * t), r * w * std::cos(w * t),
+                           A * W * std::cos(W * t)) +
+           B * V * Eigen::Vector3d(std::cos(V * t), -std::sin(V * t + 0.3), 0.0);
   }
   Eigen::Vector3d a(double t) const {
-    return {-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t),
-            -A * W * W * std::sin(W * t)};
+    return Eigen::Vector3d(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t),
+                           -A * W * W * std::sin(W * t)) -
+           B * V * V * Eigen::Vector3d(std::sin(V * t), std::cos(V * t + 0.3), 0.0);
   }
   Eigen::Matrix3d R(double t) const {
     return so3::rotZ(w * t + M_PI / 2) * Rx(phi * std::sin(W * t)) * Ry(th * std::cos(W * t));

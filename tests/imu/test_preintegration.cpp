@@ -189,3 +189,25 @@ TEST(Preintegration, CovarianceIsConsistentOverMonteCarloRuns) {
 
 }  // namespace
 }  // namespace walkvio::imu
+
+namespace walkvio::imu {
+namespace {
+
+TEST(Preintegration, AGapInTheSamplesInflatesTheCovariance) {
+  const testing::Scenario s;
+  Preintegration regular(s.imu(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), ImuNoise{});
+  Preintegration gapped(s.imu(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), ImuNoise{});
+  for (TimeNs t = kMs * 5; t <= 500 * kMs; t += 5 * kMs) {
+    regular.integrate(s.imu(t));
+    if (t <= 100 * kMs || t >= 400 * kMs) gapped.integrate(s.imu(t));  // 0.3 s missing
+  }
+  // Velocity sigma over the gap ~ gap_accel_sigma * 0.3 s = 0.6 m/s, far above the regular one.
+  const double sigma_v_regular = std::sqrt(regular.covariance()(kV, kV));
+  const double sigma_v_gapped = std::sqrt(gapped.covariance()(kV, kV));
+  EXPECT_LT(sigma_v_regular, 0.01);
+  EXPECT_GT(sigma_v_gapped, 0.3);
+  EXPECT_GT(std::sqrt(gapped.covariance()(kR, kR)), 0.05);
+}
+
+}  // namespace
+}  // namespace walkvio::imu

@@ -1,4 +1,5 @@
 find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d)
 walkvio_add_library(estimator
   SOURCES
     manifolds/pose_manifold.cpp
@@ -6,4 +7,9 @@ walkvio_add_library(estimator
     factors/reprojection_factor.cpp
     factors/marginalization.cpp
     jacobian_check.cpp
-  PUBLIC_DEPS walkvio::core walkvio::imu Ceres::ceres)
+    feature_manager.cpp
+    initialization.cpp
+    estimator.cpp
+    vio_pipeline.cpp
+  PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision Ceres::ceres
+  PRIVATE_DEPS ${OpenCV_LIBS})

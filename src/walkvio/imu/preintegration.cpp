@@ -1,5 +1,6 @@
 #include "walkvio/imu/preintegration.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "walkvio/core/so3.hpp"
@@ -21,13 +22,14 @@ void Preintegration::reset() {
   covariance_.setZero();
 }
 
-IntegrateStatus Preintegration::integrate(const ImuSample& sample) {
+IntegrateStatus Preintegration::integrate(const ImuSample& sample, double gap_s) {
   if (!sample.gyro_rad_s.allFinite() || !sample.accel_m_s2.allFinite()) {
     return IntegrateStatus::kNonFinite;
   }
   if (sample.t_ns <= samples_.back().t_ns) return IntegrateStatus::kNonIncreasingTime;
-  propagate(samples_.back(), sample);
+  propagate(samples_.back(), sample, gap_s);
   samples_.push_back(sample);
+  gaps_s_.push_back(gap_s);
   return IntegrateStatus::kOk;
 }
 
@@ -36,7 +38,9 @@ void Preintegration::repropagate(const Eigen::Vector3d& accel_bias,
   accel_bias_ = accel_bias;
   gyro_bias_ = gyro_bias;
   reset();
-  for (std::size_t k = 1; k < samples_.size(); ++k) propagate(samples_[k - 1], samples_[k]);
+  for (std::size_t k = 1; k < samples_.size(); ++k) {
+    propagate(samples_[k - 1], samples_[k], gaps_s_[k - 1]);
+  }
 }
 
 bool Preintegration::needsRepropagation(const Eigen::Vector3d& accel_bias,
@@ -46,7 +50,7 @@ bool Preintegration::needsRepropagation(const Eigen::Vector3d& accel_bias,
          (gyro_bias - gyro_bias_).norm() > gyro_threshold;
 }
 
-void Preintegration::propagate(const ImuSample& from, const ImuSample& to) {
+void Preintegration::propagate(const ImuSample& from, const ImuSample& to, double gap_s) {
   using so3::hat;
   const double dt = nsToSeconds(to.t_ns - from.t_ns);
   const Eigen::Vector3d a0 = from.accel_m_s2 - accel_bias_;
@@ -91,8 +95,14 @@ void Preintegration::propagate(const ImuSample& from, const ImuSample& to) {
   G.block<3, 3>(kBa, 6) = Eigen::Matrix3d::Identity();
   G.block<3, 3>(kBg, 9) = Eigen::Matrix3d::Identity();
   Eigen::Matrix<double, 12, 1> q_diag;
-  const double sa2 = noise_.accel_noise_density * noise_.accel_noise_density / dt;
-  const double sg2 = noise_.gyro_noise_density * noise_.gyro_noise_density / dt;
+  double sa2 = noise_.accel_noise_density * noise_.accel_noise_density / dt;
+  double sg2 = noise_.gyro_noise_density * noise_.gyro_noise_density / dt;
+  const double gap = std::max(gap_s, dt);
+  if (gap > noise_.max_sample_gap_s) {
+    // Inside a gap the interpolated motion is a guess, off by an unknown mean error.
+    sa2 = std::max(sa2, noise_.gap_accel_sigma * noise_.gap_accel_sigma * gap / dt);
+    sg2 = std::max(sg2, noise_.gap_gyro_sigma * noise_.gap_gyro_sigma * gap / dt);
+  }
   const double sba2 = noise_.accel_random_walk * noise_.accel_random_walk * dt;
   const double sbg2 = noise_.gyro_random_walk * noise_.gyro_random_walk * dt;
   q_diag << sa2, sa2, sa2, sg2, sg2, sg2, sba2, sba2, sba2, sbg2, sbg2, sbg2;

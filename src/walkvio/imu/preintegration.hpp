@@ -36,8 +36,9 @@ class Preintegration {
                  const Eigen::Vector3d& gyro_bias, const ImuNoise& noise);
 
   /// Integrates from the last sample to `sample`. Refuses (and keeps the state) a sample that is
-  /// not later than the last one or has a non-finite value.
-  IntegrateStatus integrate(const ImuSample& sample);
+  /// not later than the last one or has a non-finite value. `gap_s` > 0 says that this piece was
+  /// interpolated inside a gap of that length between raw samples (see the header comment).
+  IntegrateStatus integrate(const ImuSample& sample, double gap_s = 0.0);
 
   /// Re-integrates all samples about a new bias linearization point.
   void repropagate(const Eigen::Vector3d& accel_bias, const Eigen::Vector3d& gyro_bias);
@@ -69,12 +70,13 @@ class Preintegration {
 
  private:
   void reset();
-  void propagate(const ImuSample& from, const ImuSample& to);
+  void propagate(const ImuSample& from, const ImuSample& to, double gap_s);
 
   ImuNoise noise_;
   Eigen::Vector3d accel_bias_;
   Eigen::Vector3d gyro_bias_;
   std::vector<ImuSample> samples_;
+  std::vector<double> gaps_s_;  ///< gap_s of each integrated piece, for repropagate()
 
   double delta_t_s_ = 0.0;
   Eigen::Vector3d delta_p_;

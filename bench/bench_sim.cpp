@@ -1,0 +1,62 @@
+// Dataset generator speed (issue 3): a 60 s sequence with images (square path, large motion,
+// the CLI's defaults) generated and written to disk. Target: <= 60 s wall time on the 2-core
+// reference machine. Run: build/bench/walkvio_bench_sim [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "walkvio/io/dataset_writer.hpp"
+#include "walkvio/io/motion_profile_yaml.hpp"
+#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/sim/generator.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+
+walkvio::sim::GeneratorConfig benchConfig(double seconds, bool images) {
+  const fs::path src(WALKVIO_SOURCE_DIR);
+  walkvio::sim::GeneratorConfig c;
+  c.duration_s = seconds;
+  c.path.shape = walkvio::sim::PathShape::kSquare;
+  c.motion_name = "large";
+  c.motion = walkvio::io::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
+  c.robot = walkvio::io::loadRobotConfig((src / "config/robots/anymal_c.yaml").string());
+  c.sensors.camera.enabled = images;
+  return c;
+}
+
+/// Generates and writes a sequence of state.range(0) seconds; state.range(1) = with images.
+void BM_GenerateSequence(benchmark::State& state) {
+  const double seconds = static_cast<double>(state.range(0));
+  const bool images = state.range(1) != 0;
+  const fs::path out = fs::temp_directory_path() / "walkvio_bench_sim";
+  for (auto _ : state) {
+    fs::remove_all(out);
+    const walkvio::sim::Generator gen(benchConfig(seconds, images));
+    const walkvio::io::DatasetWriteSummary s = walkvio::io::writeDataset(gen, out);
+    benchmark::DoNotOptimize(s.num_imu);
+    state.counters["frames"] = static_cast<double>(s.num_frames);
+  }
+  fs::remove_all(out);
+  state.counters["sim_s"] = seconds;
+}
+BENCHMARK(BM_GenerateSequence)
+    ->Args({60, 1})
+    ->Args({60, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+/// Rendering one stereo frame (both views on two threads), the generator's inner cost.
+void BM_RenderStereoFrame(benchmark::State& state) {
+  const walkvio::sim::Generator gen(benchConfig(10.0, true));
+  std::int64_t k = 60;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gen.renderFrame(k).left.data);
+    k = 60 + (k - 59) % 100;
+  }
+}
+BENCHMARK(BM_RenderStereoFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,755 @@
+#include "walkvio/estimator/estimator.hpp"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "walkvio/core/log.hpp"
+#include "walkvio/core/so3.hpp"
+#include "walkvio/estimator/factors/bias_prior_factor.hpp"
+#include "walkvio/estimator/factors/imu_factor.hpp"
+#include "walkvio/estimator/factors/reprojection_factor.hpp"
+#include "walkvio/estimator/initialization.hpp"
+
+namespace walkvio::estimator {
+
+std::string toString(EstimatorStatus status) {
+  switch (status) {
+    case EstimatorStatus::kInitializing: return "initializing";
+    case EstimatorStatus::kTracking: return "tracking";
+    case EstimatorStatus::kReset: return "reset";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr double kMaxPreintegrationS = 10.0;  // longer IMU intervals carry no useful constraint
+
+FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
+                                const FeatureFrameObservation& obs, bool right,
+                                const Eigen::Matrix2d& sqrt_info) {
+  FeatureObservationPair pair;
+  pair.x_i = anchor.x_left;
+  pair.velocity_i = anchor.velocity_left;
+  pair.td_i_s = anchor.td_s;
+  pair.x_j = right ? obs.x_right : obs.x_left;
+  pair.velocity_j = right ? obs.velocity_right : obs.velocity_left;
+  pair.td_j_s = obs.td_s;
+  pair.sqrt_information = sqrt_info;
+  return pair;
+}
+
+}  // namespace
+
+Estimator::Estimator(const EstimatorOptions& options)
+    : options_(options),
+      window_(options.window_size),
+      reprojection_loss_(std::make_unique<ceres::HuberLoss>(options.solver.reprojection_huber_px)) {
+  poseToParameters(options_.T_body_cam0, window_.T_body_cam[0].data());
+  poseToParameters(options_.T_body_cam1, window_.T_body_cam[1].data());
+  window_.td[0] = options_.td_s;
+}
+
+Estimator::~Estimator() = default;
+
+void Estimator::setFrameCallback(std::function<void(const FrameResult&)> callback) {
+  frame_callback_ = std::move(callback);
+}
+
+void Estimator::setImuRateCallback(std::function<void(const EstimatorState&)> callback) {
+  imu_rate_callback_ = std::move(callback);
+}
+
+void Estimator::addImu(const ImuSample& sample) {
+  if (!sample.gyro_rad_s.allFinite() || !sample.accel_m_s2.allFinite()) {
+    log::warn("IMU sample at {} ns is not finite: dropped", sample.t_ns);
+    return;
+  }
+  if (!imu_.empty() && sample.t_ns <= imu_.back().t_ns) {
+    log::warn("IMU sample at {} ns is not after the previous one ({} ns): dropped", sample.t_ns,
+              imu_.back().t_ns);
+    return;
+  }
+  if (!imu_.empty() && sample.t_ns - imu_.back().t_ns > 100'000'000) {
+    log::warn("IMU gap of {:.3f} s before {} ns: interpolating across it",
+              nsToSeconds(sample.t_ns - imu_.back().t_ns), sample.t_ns);
+  }
+  imu_.push_back(sample);
+  processQueuedFrames();
+  updatePropagation();
+}
+
+void Estimator::addFrame(const vision::FrameFeatures& frame) {
+  if (frame.status != vision::FrameStatus::kOk) {
+    FrameResult result;
+    result.t_ns = frame.t_ns;
+    result.status = initialized_ ? EstimatorStatus::kTracking : EstimatorStatus::kInitializing;
+    result.message = "frame skipped: " + vision::toString(frame.status);
+    log::warn("frame at {} ns skipped: {}", frame.t_ns, vision::toString(frame.status));
+    if (frame_callback_) frame_callback_(result);
+    return;
+  }
+  frame_queue_.push_back(frame);
+  processQueuedFrames();
+}
+
+void Estimator::flush() {
+  processQueuedFrames();
+  for (const auto& frame : frame_queue_) reportDropped(frame, "no IMU data after it");
+  frame_queue_.clear();
+}
+
+void Estimator::reportDropped(const vision::FrameFeatures& frame, const std::string& why) {
+  log::warn("frame at {} ns dropped: {}", frame.t_ns, why);
+  FrameResult result;
+  result.t_ns = frame.t_ns;
+  result.status = initialized_ ? EstimatorStatus::kTracking : EstimatorStatus::kInitializing;
+  result.message = "frame dropped: " + why;
+  if (frame_callback_) frame_callback_(result);
+}
+
+void Estimator::processQueuedFrames() {
+  while (!frame_queue_.empty() && !imu_.empty()) {
+    const TimeNs t_img = frame_queue_.front().t_ns + secondsToNs(window_.td[0]);
+    if (imu_.back().t_ns < t_img) return;
+    const vision::FrameFeatures frame = std::move(frame_queue_.front());
+    frame_queue_.pop_front();
+    if (newest_ >= 0 && t_img <= window_.t_ns[static_cast<std::size_t>(newest_)]) {
+      reportDropped(frame, "not after the previous frame");
+      continue;
+    }
+    if (imu_.front().t_ns > t_img) {
+      reportDropped(frame, "no IMU data before it");
+      continue;
+    }
+    const FrameResult result = processFrame(frame, t_img);
+    if (frame_callback_) frame_callback_(result);
+  }
+}
+
+bool Estimator::integrateTo(TimeNs t_img) {
+  const int s = newest_ + 1;
+  const std::size_t prev = static_cast<std::size_t>(newest_);
+  const TimeNs t_prev = window_.t_ns[prev];
+  // Samples bracketing t_prev and t_img (imu_ starts at or before t_prev).
+  std::size_t k = 0;
+  while (k + 1 < imu_.size() && imu_[k + 1].t_ns <= t_prev) ++k;
+  const ImuSample start = imu_[k].t_ns == t_prev || k + 1 >= imu_.size()
+                              ? ImuSample{t_prev, imu_[k].gyro_rad_s, imu_[k].accel_m_s2}
+                              : imu::interpolate(imu_[k], imu_[k + 1], t_prev);
+  const NavState prev_state = window_.nav(newest_);
+  auto pre = std::make_unique<imu::Preintegration>(start, prev_state.accel_bias,
+                                                   prev_state.gyro_bias, options_.imu_noise);
+  // Each piece is tagged with the raw sample spacing around it, so interpolation across dropped
+  // samples does not pass for measured motion.
+  const auto spacing = [this](std::size_t a) { return nsToSeconds(imu_[a + 1].t_ns - imu_[a].t_ns); };
+  for (++k; k < imu_.size() && imu_[k].t_ns < t_img; ++k) pre->integrate(imu_[k], spacing(k - 1));
+  if (k >= imu_.size()) return false;
+  pre->integrate(imu_[k].t_ns == t_img ? imu_[k] : imu::interpolate(imu_[k - 1], imu_[k], t_img),
+                 spacing(k - 1));
+
+  // Predict the new frame from the previous one: R_j = R_i dR, v_j = v_i + g T + R_i dv, ...
+  const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
+  const double T = pre->deltaTimeS();
+  const Eigen::Matrix3d Ri = prev_state.q_world_body.toRotationMatrix();
+  NavState next = prev_state;
+  next.p_world_body = prev_state.p_world_body + prev_state.v_world_body * T +
+                      0.5 * g_world * T * T + Ri * pre->deltaP();
+  next.v_world_body = prev_state.v_world_body + g_world * T + Ri * pre->deltaV();
+  next.q_world_body = (prev_state.q_world_body * pre->deltaQ()).normalized();
+  window_.setNav(s, next);
+  window_.t_ns[static_cast<std::size_t>(s)] = t_img;
+  window_.preintegration[static_cast<std::size_t>(s)] = std::move(pre);
+
+  // Keep one sample at or before t_img for the next interval.
+  while (imu_.size() > 1 && imu_[1].t_ns <= t_img) imu_.pop_front();
+  return true;
+}
+
+void Estimator::initializeFirstFrame(TimeNs t_img) {
+  NavState s;
+  if (restart_from_) {
+    s.p_world_body = restart_from_->T_world_body.translation();
+    s.q_world_body = restart_from_->T_world_body.quaternion();
+    s.accel_bias = restart_from_->accel_bias;
+    s.gyro_bias = restart_from_->gyro_bias;
+  } else {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (const ImuSample& sample : imu_) {
+      if (sample.t_ns <= t_img && sample.t_ns >= t_img - 500'000'000) {
+        sum += sample.accel_m_s2;
+        ++n;
+      }
+    }
+    s.q_world_body = gravityAlignedRotation(n > 0 ? Eigen::Vector3d(sum / n) : imu_.front().accel_m_s2);
+  }
+  newest_ = 0;
+  window_.setNav(0, s);
+  window_.t_ns[0] = t_img;
+  window_.preintegration[0].reset();
+  while (imu_.size() > 1 && imu_[1].t_ns <= t_img) imu_.pop_front();
+}
+
+CameraPoses Estimator::cameraPoses() const {
+  CameraPoses poses;
+  const Se3 T_b_c0 = window_.T_body_cam_of(0), T_b_c1 = window_.T_body_cam_of(1);
+  for (int i = 0; i <= newest_; ++i) {
+    poses.T_world_cam0.push_back(window_.T_world_body(i) * T_b_c0);
+    poses.T_world_cam1.push_back(window_.T_world_body(i) * T_b_c1);
+  }
+  return poses;
+}
+
+std::vector<EstimatorState> Estimator::windowStates() const {
+  std::vector<EstimatorState> states;
+  for (int i = 0; i <= newest_; ++i) states.push_back(stateOf(i));
+  return states;
+}
+
+EstimatorState Estimator::stateOf(int slot) const {
+  const NavState s = window_.nav(slot);
+  EstimatorState out;
+  out.t_ns = window_.t_ns[static_cast<std::size_t>(slot)];
+  out.T_world_body = Se3(s.q_world_body, s.p_world_body);
+  out.v_world_body = s.v_world_body;
+  out.accel_bias = s.accel_bias;
+  out.gyro_bias = s.gyro_bias;
+  return out;
+}
+
+bool Estimator::initializeWithPnP() {
+  const int s = newest_;
+  const CameraPoses poses = cameraPoses();
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& [id, track] : features_.features()) {
+    if (track.depth_m <= 0.0 || track.anchor_frame >= s || track.endFrame() != s) continue;
+    points.push_back(poses.T_world_cam0[static_cast<std::size_t>(track.anchor_frame)] *
+                     (track.observations.front().x_left * track.depth_m));
+    xy.push_back(track.observations.back().x_left.head<2>());
+  }
+  const auto T_world_cam =
+      solvePnP(points, xy, poses.T_world_cam0[static_cast<std::size_t>(s)], options_.focal_length_px);
+  if (!T_world_cam) return false;
+  NavState state = window_.nav(s);
+  const Se3 T_world_body = *T_world_cam * window_.T_body_cam_of(0).inverse();
+  state.p_world_body = T_world_body.translation();
+  state.q_world_body = T_world_body.quaternion();
+  window_.setNav(s, state);
+  return true;
+}
+
+void Estimator::finishInitialization() {
+  // Gyroscope bias from the visual rotations, then re-integrate about it.
+  const Eigen::Vector3d dbg = solveGyroBiasCorrection(window_, newest_);
+  for (int i = 0; i <= newest_; ++i) {
+    NavState s = window_.nav(i);
+    s.gyro_bias += dbg;
+    window_.setNav(i, s);
+  }
+  for (int i = 1; i <= newest_; ++i) {
+    const NavState prev = window_.nav(i - 1);
+    window_.preintegration[static_cast<std::size_t>(i)]->repropagate(prev.accel_bias,
+                                                                    prev.gyro_bias);
+  }
+  // Velocities from the PnP positions (central differences, one-sided at the ends).
+  for (int i = 0; i <= newest_; ++i) {
+    const int a = std::max(0, i - 1), b = std::min(newest_, i + 1);
+    const double dt = nsToSeconds(window_.t_ns[static_cast<std::size_t>(b)] -
+                                  window_.t_ns[static_cast<std::size_t>(a)]);
+    NavState s = window_.nav(i);
+    s.v_world_body = (window_.nav(b).p_world_body - window_.nav(a).p_world_body) / dt;
+    window_.setNav(i, s);
+  }
+  bias_prior_accel_ = window_.nav(0).accel_bias;
+  bias_prior_gyro_ = window_.nav(0).gyro_bias;
+  log::info("initialized at {} ns: gyro bias ({:.4f}, {:.4f}, {:.4f}) rad/s", window_.t_ns[0],
+            window_.nav(0).gyro_bias.x(), window_.nav(0).gyro_bias.y(),
+            window_.nav(0).gyro_bias.z());
+}
+
+FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t_img) {
+  FrameResult result;
+  result.t_ns = t_img;
+  result.num_features = static_cast<int>(frame.features.size());
+  if (newest_ < 0) {
+    initializeFirstFrame(t_img);
+  } else if (!integrateTo(t_img)) {
+    result.message = "IMU does not cover the frame";
+    return result;
+  } else {
+    ++newest_;
+  }
+  const bool keyframe = features_.addFrame(newest_, frame, window_.td[0], options_.focal_length_px,
+                                           options_.keyframe.min_parallax_px,
+                                           options_.keyframe.min_tracked,
+                                           options_.keyframe.min_long_tracks);
+  result.keyframe = keyframe;
+  const int W = options_.window_size;
+
+  if (!initialized_) {
+    result.status = EstimatorStatus::kInitializing;
+    if (newest_ > 0 && !initializeWithPnP()) {
+      // Not enough triangulated structure yet: restart the window from this frame.
+      log::debug("PnP failed at {} ns: restarting initialization", t_img);
+      const NavState keep = window_.nav(newest_);
+      features_.clear();
+      newest_ = 0;
+      window_.setNav(0, keep);
+      window_.t_ns[0] = t_img;
+      window_.preintegration[0].reset();
+      features_.addFrame(0, frame, window_.td[0], options_.focal_length_px, 0.0, 0, 0);
+    }
+    features_.triangulate(cameraPoses(), options_.max_depth_m);
+    if (newest_ == W) {
+      finishInitialization();
+      initialized_ = true;
+      restart_from_.reset();
+      if (!optimize(result)) {
+        resetWindow("optimization failed at initialization");
+        result.status = EstimatorStatus::kReset;
+        return result;
+      }
+      result.status = EstimatorStatus::kTracking;
+      result.state = stateOf(newest_);
+      marginalizeAndSlide(true);
+      updatePropagation();
+    }
+    return result;
+  }
+
+  result.status = EstimatorStatus::kTracking;
+  const EstimatorState previous = stateOf(newest_ - 1);
+  features_.triangulate(cameraPoses(), options_.max_depth_m);
+  const bool solved = optimize(result);
+  const auto failure = solved ? detectFailure(previous) : std::optional<std::string>("solver failed");
+  if (failure) {
+    result.status = EstimatorStatus::kReset;
+    result.message = *failure;
+    restart_from_ = previous;
+    resetWindow(*failure);
+    return result;
+  }
+  rejectOutliers();
+  result.state = stateOf(newest_);
+  marginalizeAndSlide(keyframe);
+  features_.removeFailures();
+  updatePropagation();
+  return result;
+}
+
+bool Estimator::optimize(FrameResult& result) {
+  const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
+  for (int i = 1; i <= newest_; ++i) {
+    const NavState prev = window_.nav(i - 1);
+    auto& pre = *window_.preintegration[static_cast<std::size_t>(i)];
+    if (pre.needsRepropagation(prev.accel_bias, prev.gyro_bias, options_.repropagate_accel_bias,
+                               options_.repropagate_gyro_bias)) {
+      pre.repropagate(prev.accel_bias, prev.gyro_bias);
+    }
+  }
+
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  PoseManifold* manifold = &pose_manifold_;
+  for (int i = 0; i <= newest_; ++i) {
+    problem.AddParameterBlock(window_.pose[static_cast<std::size_t>(i)].data(), 7, manifold);
+    problem.AddParameterBlock(window_.speed_bias[static_cast<std::size_t>(i)].data(), 9);
+  }
+  for (auto& ext : window_.T_body_cam) {
+    problem.AddParameterBlock(ext.data(), 7, manifold);
+    if (!options_.estimate_extrinsics) problem.SetParameterBlockConstant(ext.data());
+  }
+  problem.AddParameterBlock(window_.td.data(), 1);
+  if (!options_.estimate_td) problem.SetParameterBlockConstant(window_.td.data());
+
+  if (prior_) {
+    problem.AddResidualBlock(new MarginalizationFactor(prior_), nullptr, prior_blocks_);
+  } else {
+    // First window: anchor the biases of its oldest frame (marginalized into the prior later).
+    problem.AddResidualBlock(makeBiasPrior().release(), nullptr, window_.speed_bias[0].data());
+  }
+  for (int i = 1; i <= newest_; ++i) {
+    const auto& pre = *window_.preintegration[static_cast<std::size_t>(i)];
+    if (pre.deltaTimeS() > kMaxPreintegrationS) continue;
+    problem.AddResidualBlock(new ImuFactor(pre, g_world), nullptr,
+                             window_.pose[static_cast<std::size_t>(i - 1)].data(),
+                             window_.speed_bias[static_cast<std::size_t>(i - 1)].data(),
+                             window_.pose[static_cast<std::size_t>(i)].data(),
+                             window_.speed_bias[static_cast<std::size_t>(i)].data());
+  }
+
+  const Eigen::Matrix2d sqrt_info =
+      options_.focal_length_px / options_.solver.reprojection_sigma_px * Eigen::Matrix2d::Identity();
+  inverse_depth_.clear();
+  inverse_depth_ids_.clear();
+  inverse_depth_.reserve(features_.features().size());  // addresses must stay put
+  double* ext0 = window_.T_body_cam[0].data();
+  double* ext1 = window_.T_body_cam[1].data();
+  double* td = window_.td.data();
+  for (const auto& [id, track] : features_.features()) {
+    if (static_cast<int>(track.observations.size()) < options_.min_observations ||
+        track.depth_m <= 0.0) {
+      continue;
+    }
+    inverse_depth_.push_back({{1.0 / track.depth_m}});
+    inverse_depth_ids_.push_back(id);
+    double* lambda = inverse_depth_.back().data();
+    const std::size_t a = static_cast<std::size_t>(track.anchor_frame);
+    const FeatureFrameObservation& anchor = track.observations.front();
+    for (std::size_t k = 0; k < track.observations.size(); ++k) {
+      const FeatureFrameObservation& obs = track.observations[k];
+      const std::size_t j = a + k;
+      if (k > 0) {
+        problem.AddResidualBlock(
+            new ReprojectionTwoFrameOneCamFactor(makePair(anchor, obs, false, sqrt_info)),
+            reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0, lambda,
+            td);
+      }
+      if (obs.stereo) {
+        if (k > 0) {
+          problem.AddResidualBlock(
+              new ReprojectionTwoFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
+              reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0,
+              ext1, lambda, td);
+        } else {
+          problem.AddResidualBlock(
+              new ReprojectionOneFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
+              reprojection_loss_.get(), ext0, ext1, lambda, td);
+        }
+      }
+    }
+  }
+  result.num_window_features = static_cast<int>(inverse_depth_.size());
+
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
+  solver_options.trust_region_strategy_type = ceres::DOGLEG;
+  solver_options.max_num_iterations = options_.solver.max_num_iterations;
+  solver_options.max_solver_time_in_seconds = options_.solver.max_solver_time_s;
+  solver_options.num_threads = 1;
+  ceres::Solver::Summary summary;
+  const NavState oldest_before = window_.nav(0);
+  const auto start = std::chrono::steady_clock::now();
+  ceres::Solve(solver_options, &problem, &summary);
+  holdGauge(oldest_before);
+  result.solver_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.solver_iterations = static_cast<int>(summary.iterations.size());
+
+  auto& tracks = features_.features();
+  for (std::size_t f = 0; f < inverse_depth_.size(); ++f) {
+    FeatureTrack& track = tracks.at(inverse_depth_ids_[f]);
+    const double lambda = inverse_depth_[f][0];
+    if (std::isfinite(lambda) && lambda > 1.0 / options_.max_depth_m) {
+      track.depth_m = 1.0 / lambda;
+    } else {
+      track.failed = true;
+    }
+  }
+  return summary.IsSolutionUsable();
+}
+
+std::unique_ptr<ceres::CostFunction> Estimator::makeBiasPrior() const {
+  return std::make_unique<BiasPriorFactor>(bias_prior_accel_, bias_prior_gyro_,
+                                           options_.initial_accel_bias_sigma,
+                                           options_.initial_gyro_bias_sigma);
+}
+
+void Estimator::holdGauge(const NavState& oldest_before) {
+  // Yaw about gravity and position are unobservable: keep the oldest frame's yaw and position
+  // where they were before the solve (VINS-Fusion does the same), rotating the whole window.
+  const NavState oldest_after = window_.nav(0);
+  const Eigen::Matrix3d R_diff = so3::rotZ(so3::yaw(oldest_before.q_world_body.toRotationMatrix()) -
+                                           so3::yaw(oldest_after.q_world_body.toRotationMatrix()));
+  const Eigen::Quaterniond q_diff(R_diff);
+  for (int i = 0; i <= newest_; ++i) {
+    NavState s = window_.nav(i);
+    s.p_world_body = R_diff * (s.p_world_body - oldest_after.p_world_body) + oldest_before.p_world_body;
+    s.q_world_body = (q_diff * s.q_world_body).normalized();
+    s.v_world_body = R_diff * s.v_world_body;
+    window_.setNav(i, s);
+  }
+}
+
+void Estimator::rejectOutliers() {
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const Se3 T_b_c0 = window_.T_body_cam_of(0), T_b_c1 = window_.T_body_cam_of(1);
+  for (auto& [id, track] : features_.features()) {
+    if (track.failed || track.depth_m <= 0.0 ||
+        static_cast<int>(track.observations.size()) < options_.min_observations) {
+      continue;
+    }
+    const int a = track.anchor_frame;
+    const FeatureFrameObservation& anchor = track.observations.front();
+    double error_sum = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < track.observations.size(); ++k) {
+      const FeatureFrameObservation& obs = track.observations[k];
+      const int j = a + static_cast<int>(k);
+      Eigen::Vector2d r;
+      for (const bool right : {false, true}) {
+        if ((right && !obs.stereo) || (!right && k == 0)) continue;
+        if (reprojectionResidual(makePair(anchor, obs, right, I), window_.T_world_body(a),
+                                 window_.T_world_body(j), T_b_c0, right ? T_b_c1 : T_b_c0,
+                                 1.0 / track.depth_m, window_.td[0], &r)) {
+          error_sum += r.norm() * options_.focal_length_px;
+        } else {
+          error_sum += 1e3;  // behind the camera
+        }
+        ++count;
+      }
+    }
+    if (count > 0 && error_sum / count > options_.outlier_reprojection_px) track.failed = true;
+  }
+}
+
+std::optional<std::string> Estimator::detectFailure(const EstimatorState& previous) {
+  const EstimatorState now = stateOf(newest_);
+  const FailureOptions& f = options_.failure;
+  if (!now.T_world_body.translation().allFinite() || !now.v_world_body.allFinite() ||
+      !now.accel_bias.allFinite() || !now.gyro_bias.allFinite()) {
+    return std::string("non-finite state");
+  }
+  int tracked = 0;
+  for (const auto& [id, track] : features_.features()) {
+    if (track.depth_m > 0.0 && track.endFrame() == newest_ && !track.failed) ++tracked;
+  }
+  lost_frames_ = tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
+  if (!f.enabled) return std::nullopt;
+  if (now.accel_bias.norm() > f.max_accel_bias) {
+    return "accelerometer bias " + std::to_string(now.accel_bias.norm()) + " m/s^2 too large";
+  }
+  if (now.gyro_bias.norm() > f.max_gyro_bias) {
+    return "gyroscope bias " + std::to_string(now.gyro_bias.norm()) + " rad/s too large";
+  }
+  const double jump =
+      (now.T_world_body.translation() - previous.T_world_body.translation()).norm();
+  if (jump > f.max_position_jump_m) {
+    return "position jumped " + std::to_string(jump) + " m between frames";
+  }
+  const double angle_deg =
+      now.T_world_body.quaternion().angularDistance(previous.T_world_body.quaternion()) * 180.0 /
+      M_PI;
+  if (angle_deg > f.max_rotation_jump_deg) {
+    return "rotation jumped " + std::to_string(angle_deg) + " deg between frames";
+  }
+  if (lost_frames_ >= f.lost_frames) {
+    return "vision lost: fewer than " + std::to_string(f.min_tracked_features) +
+           " tracked features for " + std::to_string(lost_frames_) + " frames";
+  }
+  return std::nullopt;
+}
+
+void Estimator::resetWindow(const std::string& reason) {
+  ++reset_count_;
+  log::warn("estimator reset #{}: {}; re-initializing", reset_count_, reason);
+  features_.clear();
+  prior_.reset();
+  prior_blocks_.clear();
+  initialized_ = false;
+  lost_frames_ = 0;
+  newest_ = -1;
+  propagated_.reset();
+  for (auto& pre : window_.preintegration) pre.reset();
+}
+
+void Estimator::marginalizeAndSlide(bool keyframe) {
+  if (newest_ < options_.window_size) return;
+  if (keyframe) {
+    if (initialized_) marginalizeOldest();
+    slideOldest();
+  } else {
+    if (initialized_) marginalizeSecondNewest();
+    slideSecondNewest();
+  }
+}
+
+void Estimator::marginalizeOldest() {
+  const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
+  Marginalizer marginalizer;
+  for (auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
+  for (auto& ext : window_.T_body_cam) marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
+  double* pose0 = window_.pose[0].data();
+  double* sb0 = window_.speed_bias[0].data();
+  if (prior_) {
+    std::vector<bool> drop;
+    for (double* b : prior_blocks_) drop.push_back(b == pose0 || b == sb0);
+    marginalizer.addTerm({std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_,
+                          drop});
+  } else {
+    marginalizer.addTerm({std::shared_ptr<const ceres::CostFunction>(makeBiasPrior()), nullptr,
+                          {sb0}, {true}});
+  }
+  const auto& pre1 = window_.preintegration[1];
+  if (pre1 && pre1->deltaTimeS() <= kMaxPreintegrationS) {
+    marginalizer.addTerm({std::make_shared<ImuFactor>(*pre1, g_world), nullptr,
+                          {pose0, sb0, window_.pose[1].data(), window_.speed_bias[1].data()},
+                          {true, true, false, false}});
+  }
+  const Eigen::Matrix2d sqrt_info =
+      options_.focal_length_px / options_.solver.reprojection_sigma_px * Eigen::Matrix2d::Identity();
+  std::shared_ptr<const ceres::LossFunction> loss(reprojection_loss_.get(),
+                                                  [](const ceres::LossFunction*) {});
+  double* ext0 = window_.T_body_cam[0].data();
+  double* ext1 = window_.T_body_cam[1].data();
+  double* td = window_.td.data();
+  for (std::size_t f = 0; f < inverse_depth_ids_.size(); ++f) {
+    const FeatureTrack& track = features_.features().at(inverse_depth_ids_[f]);
+    if (track.anchor_frame != 0) continue;
+    double* lambda = inverse_depth_[f].data();
+    const FeatureFrameObservation& anchor = track.observations.front();
+    for (std::size_t k = 0; k < track.observations.size(); ++k) {
+      const FeatureFrameObservation& obs = track.observations[k];
+      double* pose_j = window_.pose[k].data();
+      if (k > 0) {
+        marginalizer.addTerm(
+            {std::make_shared<ReprojectionTwoFrameOneCamFactor>(makePair(anchor, obs, false, sqrt_info)),
+             loss, {pose0, pose_j, ext0, lambda, td}, {true, false, false, true, false}});
+      }
+      if (obs.stereo) {
+        if (k > 0) {
+          marginalizer.addTerm(
+              {std::make_shared<ReprojectionTwoFrameTwoCamFactor>(makePair(anchor, obs, true, sqrt_info)),
+               loss, {pose0, pose_j, ext0, ext1, lambda, td},
+               {true, false, false, false, true, false}});
+        } else {
+          marginalizer.addTerm(
+              {std::make_shared<ReprojectionOneFrameTwoCamFactor>(makePair(anchor, obs, true, sqrt_info)),
+               loss, {ext0, ext1, lambda, td}, {false, false, true, false}});
+        }
+      }
+    }
+  }
+  auto prior = marginalizer.marginalize();
+  if (!prior) {
+    prior_.reset();
+    prior_blocks_.clear();
+    return;
+  }
+  // After the slide, slot i's values live in slot i - 1.
+  prior_blocks_.clear();
+  for (auto& block : prior->blocks) {
+    double* address = block.address;
+    for (int i = 1; i < window_.size(); ++i) {
+      if (address == window_.pose[static_cast<std::size_t>(i)].data()) {
+        address = window_.pose[static_cast<std::size_t>(i - 1)].data();
+      } else if (address == window_.speed_bias[static_cast<std::size_t>(i)].data()) {
+        address = window_.speed_bias[static_cast<std::size_t>(i - 1)].data();
+      }
+    }
+    prior_blocks_.push_back(address);
+  }
+  prior_ = std::make_shared<const MarginalizationPrior>(std::move(*prior));
+}
+
+void Estimator::marginalizeSecondNewest() {
+  if (!prior_) return;
+  const int second = newest_ - 1;
+  double* pose_s = window_.pose[static_cast<std::size_t>(second)].data();
+  double* sb_s = window_.speed_bias[static_cast<std::size_t>(second)].data();
+  std::vector<bool> drop;
+  bool any = false;
+  for (double* b : prior_blocks_) {
+    drop.push_back(b == pose_s || b == sb_s);
+    any = any || drop.back();
+  }
+  if (!any) return;
+  Marginalizer marginalizer;
+  for (auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
+  for (auto& ext : window_.T_body_cam) marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
+  marginalizer.addTerm({std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_,
+                        drop});
+  auto prior = marginalizer.marginalize();
+  prior_blocks_.clear();
+  if (!prior) {
+    prior_.reset();
+    return;
+  }
+  double* pose_n = window_.pose[static_cast<std::size_t>(newest_)].data();
+  double* sb_n = window_.speed_bias[static_cast<std::size_t>(newest_)].data();
+  for (auto& block : prior->blocks) {
+    double* address = block.address;
+    if (address == pose_n) address = pose_s;
+    if (address == sb_n) address = sb_s;
+    prior_blocks_.push_back(address);
+  }
+  prior_ = std::make_shared<const MarginalizationPrior>(std::move(*prior));
+}
+
+void Estimator::slideOldest() {
+  const Se3 T_b_c0 = window_.T_body_cam_of(0);
+  const Se3 T_w_c_old = window_.T_world_body(0) * T_b_c0;
+  const Se3 T_w_c_new = window_.T_world_body(1) * T_b_c0;
+  for (int i = 0; i < newest_; ++i) {
+    const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(i + 1);
+    window_.t_ns[a] = window_.t_ns[b];
+    window_.pose[a] = window_.pose[b];
+    window_.speed_bias[a] = window_.speed_bias[b];
+    window_.preintegration[a] = std::move(window_.preintegration[b]);
+  }
+  window_.preintegration[0].reset();
+  if (initialized_) {
+    features_.removeOldest(T_w_c_old, T_w_c_new);
+  } else {
+    features_.removeOldestUninitialized();
+  }
+  --newest_;
+}
+
+void Estimator::slideSecondNewest() {
+  const std::size_t s = static_cast<std::size_t>(newest_ - 1), n = static_cast<std::size_t>(newest_);
+  auto& merged = window_.preintegration[s];
+  const auto& last = window_.preintegration[n];
+  if (merged && last) {
+    const auto& samples = last->samples();
+    for (std::size_t k = 1; k < samples.size(); ++k) merged->integrate(samples[k]);
+  }
+  window_.t_ns[s] = window_.t_ns[n];
+  window_.pose[s] = window_.pose[n];
+  window_.speed_bias[s] = window_.speed_bias[n];
+  window_.preintegration[n].reset();
+  features_.removeSecondNewest(newest_ - 1);
+  --newest_;
+}
+
+void Estimator::updatePropagation() {
+  if (!initialized_ || newest_ < 0) return;
+  const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
+  if (!propagated_ || propagated_->t_ns < window_.t_ns[static_cast<std::size_t>(newest_)]) {
+    propagated_ = stateOf(newest_);
+    last_propagated_sample_.reset();
+  }
+  for (const ImuSample& sample : imu_) {
+    if (sample.t_ns <= propagated_->t_ns) {
+      last_propagated_sample_ = sample;
+      continue;
+    }
+    if (!last_propagated_sample_) {
+      last_propagated_sample_ = sample;
+      continue;
+    }
+    const ImuSample& a = *last_propagated_sample_;
+    const double dt = nsToSeconds(sample.t_ns - propagated_->t_ns);
+    const Eigen::Matrix3d R0 = propagated_->T_world_body.rotation();
+    const Eigen::Vector3d w = 0.5 * (a.gyro_rad_s + sample.gyro_rad_s) - propagated_->gyro_bias;
+    const Eigen::Matrix3d R1 = R0 * so3::exp(w * dt);
+    const Eigen::Vector3d acc = 0.5 * (R0 * (a.accel_m_s2 - propagated_->accel_bias) +
+                                       R1 * (sample.accel_m_s2 - propagated_->accel_bias)) +
+                                g_world;
+    const Eigen::Vector3d p = propagated_->T_world_body.translation() +
+                              propagated_->v_world_body * dt + 0.5 * acc * dt * dt;
+    propagated_->v_world_body += acc * dt;
+    propagated_->T_world_body = Se3(R1, p);
+    propagated_->t_ns = sample.t_ns;
+    last_propagated_sample_ = sample;
+    if (imu_rate_callback_) imu_rate_callback_(*propagated_);
+  }
+}
+
+}  // namespace walkvio::estimator

@@ -1,0 +1,128 @@
+#pragma once
+// The sliding-window stereo-inertial estimator (design 2.1; the paper's VINS-Fusion baseline).
+// Orchestration only: the math lives in factors/, the window bookkeeping in FeatureManager and
+// WindowState, initialization in initialization.hpp.
+//
+// Feed IMU samples and tracked frames in time order. A frame is processed once the IMU covers
+// its stamp (+ td); results arrive through the callback given to setFrameCallback, in order.
+// The estimator never throws on bad data: NaN or out-of-order samples are dropped with a warning,
+// a failure (diverging biases, a jump, lost tracking) resets the window and re-initializes from the
+// last good pose.
+
+#include <ceres/loss_function.h>
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walkvio/core/types.hpp"
+#include "walkvio/estimator/estimator_options.hpp"
+#include "walkvio/estimator/factors/marginalization.hpp"
+#include "walkvio/estimator/feature_manager.hpp"
+#include "walkvio/estimator/window_state.hpp"
+#include "walkvio/vision/frame_features.hpp"
+
+namespace walkvio::estimator {
+
+struct EstimatorState {
+  TimeNs t_ns = 0;
+  Se3 T_world_body;
+  Eigen::Vector3d v_world_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
+};
+
+enum class EstimatorStatus { kInitializing, kTracking, kReset };
+std::string toString(EstimatorStatus status);
+
+/// What happened with one frame.
+struct FrameResult {
+  TimeNs t_ns = 0;
+  EstimatorStatus status = EstimatorStatus::kInitializing;
+  bool keyframe = false;
+  std::optional<EstimatorState> state;  ///< body state at the frame (once initialized)
+  double solver_ms = 0.0;
+  int solver_iterations = 0;
+  int num_features = 0;            ///< features of this frame
+  int num_window_features = 0;     ///< features in the optimization
+  std::string message;             ///< reason of a reset, etc.
+};
+
+class Estimator {
+ public:
+  explicit Estimator(const EstimatorOptions& options);
+  ~Estimator();
+  Estimator(const Estimator&) = delete;
+  Estimator& operator=(const Estimator&) = delete;
+
+  void setFrameCallback(std::function<void(const FrameResult&)> callback);
+  /// Called for every IMU sample once initialized, with the state propagated from the newest
+  /// optimized frame (IMU-rate output).
+  void setImuRateCallback(std::function<void(const EstimatorState&)> callback);
+
+  void addImu(const ImuSample& sample);
+  void addFrame(const vision::FrameFeatures& frame);
+  /// Processes the frames still queued that the IMU covers; drops the others with a warning.
+  void flush();
+
+  bool initialized() const { return initialized_; }
+  /// States of every frame in the window, oldest first (diagnostics).
+  std::vector<EstimatorState> windowStates() const;
+  int resetCount() const { return reset_count_; }
+  const EstimatorOptions& options() const { return options_; }
+
+ private:
+  void processQueuedFrames();
+  void reportDropped(const vision::FrameFeatures& frame, const std::string& why);
+  FrameResult processFrame(const vision::FrameFeatures& frame, TimeNs t_img);
+  /// Integrates the IMU from the newest slot's stamp to t_img into slot `newest_ + (slot copy)`.
+  bool integrateTo(TimeNs t_img);
+  void initializeFirstFrame(TimeNs t_img);
+  bool initializeWithPnP();
+  void finishInitialization();
+  bool optimize(FrameResult& result);
+  void marginalizeAndSlide(bool keyframe);
+  void marginalizeOldest();
+  void marginalizeSecondNewest();
+  void slideOldest();
+  void slideSecondNewest();
+  std::optional<std::string> detectFailure(const EstimatorState& previous);
+  void resetWindow(const std::string& reason);
+  void rejectOutliers();
+  void holdGauge(const NavState& oldest_before);
+  CameraPoses cameraPoses() const;
+  EstimatorState stateOf(int slot) const;
+  void updatePropagation();
+  std::unique_ptr<ceres::CostFunction> makeBiasPrior() const;
+
+  EstimatorOptions options_;
+  std::function<void(const FrameResult&)> frame_callback_;
+  std::function<void(const EstimatorState&)> imu_rate_callback_;
+
+  std::deque<ImuSample> imu_;               ///< samples not yet older than the newest frame
+  std::deque<vision::FrameFeatures> frame_queue_;
+  WindowState window_;
+  FeatureManager features_;
+  int newest_ = -1;                         ///< slot of the newest frame; -1: empty window
+  bool initialized_ = false;
+  int reset_count_ = 0;
+  int lost_frames_ = 0;
+  std::optional<EstimatorState> restart_from_;  ///< last good state after a reset
+  Eigen::Vector3d bias_prior_accel_ = Eigen::Vector3d::Zero();  ///< biases the first window is
+  Eigen::Vector3d bias_prior_gyro_ = Eigen::Vector3d::Zero();   ///< held to (before any prior)
+
+  std::vector<std::array<double, 1>> inverse_depth_;   ///< blocks of the last optimization
+  std::vector<std::uint64_t> inverse_depth_ids_;
+  std::shared_ptr<const MarginalizationPrior> prior_;
+  std::vector<double*> prior_blocks_;       ///< current addresses of the prior's blocks
+  std::unique_ptr<ceres::LossFunction> reprojection_loss_;
+  PoseManifold pose_manifold_;
+
+  std::optional<EstimatorState> propagated_;  ///< IMU-rate state
+  std::optional<ImuSample> last_propagated_sample_;
+};
+
+}  // namespace walkvio::estimator

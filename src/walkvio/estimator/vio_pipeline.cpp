@@ -1,0 +1,47 @@
+#include "walkvio/estimator/vio_pipeline.hpp"
+
+#include <chrono>
+
+namespace walkvio::estimator {
+
+VioPipeline::VioPipeline(const EstimatorOptions& options,
+                         const vision::TrackerOptions& tracker_options,
+                         const vision::CameraModel& cam0, const vision::CameraModel& cam1)
+    : tracker_(tracker_options, cam0, cam1,
+               options.T_body_cam0.inverse() * options.T_body_cam1),
+      estimator_(options) {
+  estimator_.setFrameCallback([this](const FrameResult& result) {
+    // Frames reach the estimator in order; match the result to the oldest pending frame.
+    PipelineFrame frame;
+    if (!pending_.empty()) {
+      frame = pending_.front();
+      pending_.pop_front();
+    }
+    frame.result = result;
+    frame.total_ms = frame.frontend_ms + result.solver_ms;
+    if (callback_) callback_(frame);
+  });
+}
+
+void VioPipeline::setFrameCallback(std::function<void(const PipelineFrame&)> callback) {
+  callback_ = std::move(callback);
+}
+
+void VioPipeline::setImuRateCallback(std::function<void(const EstimatorState&)> callback) {
+  estimator_.setImuRateCallback(std::move(callback));
+}
+
+void VioPipeline::addStereo(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right) {
+  const auto start = std::chrono::steady_clock::now();
+  const vision::FrameFeatures features = tracker_.track(t_ns, left, right);
+  PipelineFrame frame;
+  frame.frontend_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame.num_tracked = features.stats.num_tracked;
+  frame.num_stereo = features.stats.num_stereo;
+  frame.mean_pixel_motion = features.mean_pixel_motion;
+  pending_.push_back(frame);
+  estimator_.addFrame(features);
+}
+
+}  // namespace walkvio::estimator

@@ -1,0 +1,29 @@
+#pragma once
+// EuRoC IMU data: imu0/data.csv rows "t[ns], w_x, w_y, w_z [rad/s], a_x, a_y, a_z [m/s^2]" and the
+// noise model in imu0/sensor.yaml (Kalibr keys gyroscope_noise_density, gyroscope_random_walk,
+// accelerometer_noise_density, accelerometer_random_walk, rate_hz).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walkvio/core/types.hpp"
+#include "walkvio/imu/imu_noise.hpp"
+
+namespace walkvio::io {
+
+struct ImuReadReport {
+  std::size_t skipped_non_finite = 0;    ///< rows with NaN/Inf values
+  std::size_t skipped_out_of_order = 0;  ///< rows not later than the previous one
+};
+
+/// Reads the samples. A row with the wrong column count or a non-numeric field is an error naming
+/// file and line; rows with non-finite values or non-increasing stamps are skipped with a warning
+/// (the estimator must survive them) and counted in `report`.
+std::vector<ImuSample> readEurocImu(const std::string& csv_path, ImuReadReport* report = nullptr);
+
+/// The noise densities of a Kalibr/EuRoC imu sensor.yaml; nullopt if the file does not exist.
+/// Throws ConfigError naming file and key for a missing or ill-typed key.
+std::optional<imu::ImuNoise> readEurocImuNoise(const std::string& yaml_path);
+
+}  // namespace walkvio::io

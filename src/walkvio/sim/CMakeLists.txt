@@ -1,0 +1,34 @@
+# Dataset generator (design section 8): world, renderer, robot motion and sensor models.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+set(WALKVIO_SIM_SOURCES
+  texture.cpp
+  texture_patterns.cpp
+  world.cpp
+  render.cpp
+  render_raster.cpp
+  sensor_config.cpp
+  imu_model.cpp
+  encoder_model.cpp
+  camera_rig.cpp
+  path.cpp
+  path_timing.cpp
+  gait.cpp
+  motion_profile.cpp
+  body_motion.cpp
+  foot_motion.cpp
+  slip.cpp
+  contact_forces.cpp
+  robot_motion.cpp
+  generator.cpp
+  sim_stream.cpp
+)
+
+set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core Eigen3::Eigen ${OpenCV_LIBS})
+if(TARGET walkvio_legs)
+  list(APPEND WALKVIO_SIM_PUBLIC_DEPS walkvio::legs)
+endif()
+
+walkvio_add_library(sim
+  SOURCES ${WALKVIO_SIM_SOURCES}
+  PUBLIC_DEPS ${WALKVIO_SIM_PUBLIC_DEPS})

@@ -1,0 +1,66 @@
+#include "walkvio/sim/generator.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "walkvio/core/errors.hpp"
+#include "walkvio/sim/rng.hpp"
+
+namespace walkvio::sim {
+
+Generator::Generator(GeneratorConfig config) : config_(std::move(config)) {
+  if (!(config_.duration_s > 0.0)) throw InvalidArgument("generator: duration_s must be positive");
+  world_seed_ = config_.world_seed ? *config_.world_seed : deriveSeed(config_.seed, "world");
+  kinematics_ = std::make_unique<legs::LegKinematics>(config_.robot);
+  motion_ =
+      std::make_unique<RobotMotion>(config_.path, config_.motion, *kinematics_, config_.duration_s,
+                                    deriveSeed(config_.seed, "motion"), config_.slip);
+  imu_ = std::make_unique<ImuModel>(config_.sensors.imu, motion_->durationNs(),
+                                    motion_->touchdownTimes(), config_.seed);
+  rig_ = std::make_unique<CameraRig>(config_.sensors.camera, config_.robot.T_body_base);
+  if (config_.sensors.camera.enabled) {
+    world_ = std::make_unique<World>(World::generate(config_.world, world_seed_));
+    renderer_ = std::make_unique<Renderer>(*world_, config_.render);
+  }
+}
+
+Generator::~Generator() = default;
+
+TimeNs Generator::durationNs() const { return motion_->durationNs(); }
+
+std::uint64_t Generator::cameraSeed() const { return deriveSeed(config_.seed, "camera"); }
+
+GroundTruthState Generator::groundTruth(TimeNs t_sim_ns) const {
+  const BodyState body = motion_->body(t_sim_ns);
+  const ImuBias bias = imu_->biasAt(t_sim_ns);
+  GroundTruthState gt;
+  gt.t_ns = t_sim_ns;
+  gt.T_world_body = body.T_world_body;
+  gt.v_world_body = body.v_world_body;
+  gt.gyro_bias_rad_s = bias.gyro_rad_s;
+  gt.accel_bias_m_s2 = bias.accel_m_s2;
+  return gt;
+}
+
+ImuKinematics Generator::imuKinematics(TimeNs t_sim_ns) const {
+  const BodyState body = motion_->body(t_sim_ns);
+  ImuKinematics k;
+  k.R_world_body = body.T_world_body.rotation();
+  k.v_world_body = body.v_world_body;
+  return k;
+}
+
+StereoFrame Generator::renderFrame(std::int64_t k) const {
+  if (!renderer_) throw InvalidArgument("generator: cameras are disabled");
+  StereoFrame frame;
+  frame.index = k;
+  frame.t_ns = k * rig_->periodNs();
+  std::vector<Se3> poses;
+  for (const TimeNs t : rig_->exposureTimes(frame.t_ns)) {
+    poses.push_back(motion_->body(t).T_world_body);
+  }
+  std::tie(frame.left, frame.right) = rig_->renderStereo(*renderer_, poses, cameraSeed(), k);
+  return frame;
+}
+
+}  // namespace walkvio::sim

@@ -1,0 +1,85 @@
+#pragma once
+// The quadruped dataset generator (issue 3, design section 8): builds the robot model, the
+// walking motion along the path, the textured world with its renderer and the sensor models from
+// one GeneratorConfig, and hands out the run's measurements as a time-ordered SimStream.
+// One uint64 seed fixes every byte: each part draws from its own stream deriveSeed(seed, name)
+// ("motion", "world", "camera", "imu.*", "encoders", "foot_forces").
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "walkvio/core/types.hpp"
+#include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/legs/robot_config.hpp"
+#include "walkvio/sim/camera_rig.hpp"
+#include "walkvio/sim/imu_model.hpp"
+#include "walkvio/sim/motion_profile.hpp"
+#include "walkvio/sim/path.hpp"
+#include "walkvio/sim/render.hpp"
+#include "walkvio/sim/robot_motion.hpp"
+#include "walkvio/sim/sensor_config.hpp"
+#include "walkvio/sim/sim_stream.hpp"
+#include "walkvio/sim/world.hpp"
+
+namespace walkvio::sim {
+
+/// Every setting of one generated sequence (body.yaml records all of it).
+struct GeneratorConfig {
+  std::uint64_t seed = 1;
+  double duration_s = 60.0;
+  PathConfig path;
+  std::string motion_name = "small";  ///< profile name or file, for the record
+  MotionProfile motion;
+  SlipConfig slip;
+  std::string robot_name = "anymal_c";  ///< robot name or file, for the record
+  legs::RobotConfig robot;
+  SensorConfig sensors;
+  WorldConfig world;
+  std::optional<std::uint64_t> world_seed;  ///< default: deriveSeed(seed, "world")
+  RenderConfig render;
+};
+
+class Generator {
+ public:
+  /// Throws walkvio::Error subclasses for inconsistent settings.
+  explicit Generator(GeneratorConfig config);
+  ~Generator();
+  Generator(const Generator&) = delete;
+  Generator& operator=(const Generator&) = delete;
+
+  const GeneratorConfig& config() const { return config_; }
+  const legs::LegKinematics& kinematics() const { return *kinematics_; }
+  const RobotMotion& motion() const { return *motion_; }
+  const ImuModel& imu() const { return *imu_; }
+  const CameraRig& cameraRig() const { return *rig_; }
+  /// The renderer, or nullptr when the cameras are disabled.
+  const Renderer* renderer() const { return renderer_.get(); }
+  bool hasImages() const { return renderer_ != nullptr; }
+  TimeNs durationNs() const;
+  std::uint64_t worldSeed() const { return world_seed_; }
+  std::uint64_t cameraSeed() const;
+
+  /// Ground truth at simulation time t: body pose and velocity in world, true IMU biases.
+  GroundTruthState groundTruth(TimeNs t_sim_ns) const;
+  /// Orientation and velocity of the body at simulation time t, as the IMU model uses them.
+  ImuKinematics imuKinematics(TimeNs t_sim_ns) const;
+  /// Renders frame k (stamp k * camera period) without going through a stream.
+  StereoFrame renderFrame(std::int64_t k) const;
+
+  /// The measurements of the whole run, in time order. The generator must outlive the stream.
+  SimStream stream() const { return SimStream(*this); }
+
+ private:
+  GeneratorConfig config_;
+  std::uint64_t world_seed_ = 0;
+  std::unique_ptr<legs::LegKinematics> kinematics_;
+  std::unique_ptr<RobotMotion> motion_;
+  std::unique_ptr<ImuModel> imu_;
+  std::unique_ptr<CameraRig> rig_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+}  // namespace walkvio::sim

@@ -1,0 +1,104 @@
+#pragma once
+// Settings of the simulated sensors (issue 3, design section 8): the stereo camera rig (RealSense
+// D435i-like), the IMU (BMI055-class), the joint encoders with contacts and foot forces, and the
+// ground truth. Plain structs with a default beside every field; config/sim/sensors.yaml holds the
+// same defaults and walkvio::io::loadSensorConfig overrides them key by key.
+//
+// Frames: body = IMU frame, base = URDF root, cam0/cam1 = x right, y down, z forward (optical).
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "walkvio/core/time.hpp"
+
+namespace walkvio::sim {
+
+/// Stereo camera rig: two identical pinhole cameras, cam1 at +baseline along cam0's x axis.
+struct CameraRigConfig {
+  bool enabled = true;  ///< false: no images (`--no-images`)
+  int width_px = 640;
+  int height_px = 480;
+  double fx_px = 385.75;
+  double fy_px = 385.75;
+  double cx_px = 319.5;
+  double cy_px = 239.5;
+  double rate_hz = 20.0;     ///< frame rate; the period must be a whole number of ns
+  double baseline_m = 0.05;  ///< cam1 = cam0 + baseline along cam0's x (to the right)
+  /// Position of cam0 (the left camera) in the base (URDF root) frame [m]: front of the base,
+  /// half a baseline to the left (rig centred on the base x-z plane), 0.6 m above the ground
+  /// when the base stands at 0.5 m.
+  Eigen::Vector3d p_base_cam0_m{0.43, 0.025, 0.10};
+  double pitch_down_deg = 10.0;  ///< optical axis tilted below the base's x axis
+  double yaw_left_deg = 0.0;     ///< optical axis turned towards the base's +y
+  double roll_deg = 0.0;         ///< about the optical axis (right-handed about z_cam)
+  double exposure_s = 0.008;     ///< global shutter exposure, centred on the stamp
+  int blur_samples = 1;          ///< poses averaged over the exposure (1 = no blur)
+  double pixel_noise_std = 1.5;  ///< Gaussian noise added to every pixel [gray levels]
+};
+
+/// Extra ringing of the IMU mount, on top of the motion profile's touchdown shocks (which move the
+/// body and so are in the ground truth too): at every foot touchdown the accelerometer alone sees
+/// a(t) = A e^{-t/tau} cos(2 pi f t + phi), tan(phi) = 1 / (2 pi f tau), which has zero integral
+/// (the mount rings, the body's velocity does not change). Direction and amplitude jitter per
+/// touchdown come from the "imu.vibration" random stream. Off by default.
+struct TouchdownVibrationConfig {
+  double amplitude_m_s2 = 0.0;    ///< A; 0 disables
+  double frequency_hz = 28.0;     ///< f: mount resonance, kept below the anti-alias cut-off
+  double decay_time_s = 0.02;     ///< tau
+  double amplitude_jitter = 0.2;  ///< relative std of A per touchdown
+  double lateral_ratio = 0.3;     ///< std of the body-x/y components of the unit direction
+};
+
+/// IMU (imu_model.hpp has the equations): the analytic body motion integrated over each interval
+/// of an internal rate >= 1 kHz, band-limited by a zero-phase FIR low-pass (Blackman-windowed
+/// sinc), decimated to rate_hz; then biases and white noise are added at the output rate:
+/// sigma_discrete = noise_density * sqrt(rate_hz); the biases follow a random walk
+/// b_{k+1} = b_k + random_walk * sqrt(dt) * n_k on the output grid.
+struct ImuConfig {
+  double rate_hz = 100.0;                  ///< output rate; the period must be whole ns
+  double min_internal_rate_hz = 1000.0;    ///< internal rate = smallest multiple of rate_hz >= this
+  double lowpass_cutoff_hz = 40.0;         ///< -6 dB point of the anti-alias FIR
+  double lowpass_half_width_s = 0.1;       ///< FIR half length (taps = 2 * round(.. * f_int) + 1)
+  double gyro_noise_density = 2.4435e-4;   ///< [rad/s/sqrt(Hz)]  (BMI055: 0.014 deg/s/sqrt(Hz))
+  double accel_noise_density = 1.4715e-3;  ///< [m/s^2/sqrt(Hz)]  (BMI055: 150 ug/sqrt(Hz))
+  double gyro_random_walk = 2.0e-5;        ///< [rad/s^2/sqrt(Hz)]
+  double accel_random_walk = 4.0e-4;       ///< [m/s^3/sqrt(Hz)]
+  Eigen::Vector3d gyro_bias_initial_rad_s{0.0021, -0.0013, 0.0017};
+  Eigen::Vector3d accel_bias_initial_m_s2{0.045, -0.032, 0.061};
+  double gravity_m_s2 = 9.81;  ///< g_world = (0, 0, -gravity)
+  TouchdownVibrationConfig vibration;
+};
+
+/// Joint encoders, contact flags and foot forces, all sampled at the encoder rate.
+struct EncoderConfig {
+  double rate_hz = 400.0;  ///< >= 100 Hz; the period must be whole ns
+  /// Gaussian encoder noise [rad]; negative = take the robot config's encoder_noise_rad.
+  double position_noise_rad = -1.0;
+  double velocity_noise_rad_s = 0.01;  ///< Gaussian noise on the joint velocities
+  double foot_force_noise_N = 2.0;     ///< Gaussian noise per force component
+};
+
+/// Ground truth: body pose, velocity and the true IMU biases.
+struct GroundTruthConfig {
+  double rate_hz = 200.0;  ///< the period must be whole ns
+};
+
+/// Every sensor setting of the generator.
+struct SensorConfig {
+  CameraRigConfig camera;
+  ImuConfig imu;
+  EncoderConfig encoders;
+  GroundTruthConfig ground_truth;
+  /// Stamp of simulation time 0 in the output files [ns] (a Unix-like epoch, as EuRoC).
+  TimeNs start_time_ns = 1'600'000'000'000'000'000;
+};
+
+/// The same config with every noise source off: no white noise, no biases, no random walk, no
+/// touchdown vibration, no encoder/force/pixel noise (`--noise-free`).
+SensorConfig noiseFree(SensorConfig config);
+
+/// Period [ns] of a rate [Hz]; throws walkvio::InvalidArgument (naming `what`) unless the rate is
+/// positive and its period is a whole number of nanoseconds.
+TimeNs periodNs(double rate_hz, const char* what);
+
+}  // namespace walkvio::sim

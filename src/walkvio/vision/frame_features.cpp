@@ -1,0 +1,23 @@
+#include "walkvio/vision/frame_features.hpp"
+
+namespace walkvio::vision {
+
+std::string toString(FrameStatus status) {
+  switch (status) {
+    case FrameStatus::kOk:
+      return "ok";
+    case FrameStatus::kNotProvided:
+      return "no image given";
+    case FrameStatus::kEmptyImage:
+      return "empty image";
+    case FrameStatus::kWrongImageType:
+      return "wrong image type (need 8-bit grey or colour)";
+    case FrameStatus::kWrongImageSize:
+      return "image size differs from the calibration";
+    case FrameStatus::kStampNotIncreasing:
+      return "stamp not after the previous frame";
+  }
+  return "unknown";
+}
+
+}  // namespace walkvio::vision

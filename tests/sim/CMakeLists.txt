@@ -1,0 +1,22 @@
+# Renderer and robot motion (test_sim), sensor models (test_sim_sensors), whole generated
+# sequences (test_sim_generator).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs video)
+walkvio_add_test(test_sim
+  SOURCES
+    test_render.cpp
+    test_render_texture.cpp
+    test_motion.cpp
+    test_motion_body.cpp
+    test_motion_gait.cpp
+    test_motion_path.cpp
+    test_motion_profile_yaml.cpp
+  DEPS walkvio::sim walkvio::io)
+target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+walkvio_add_test(test_sim_sensors
+  SOURCES test_sensors.cpp test_sensors_yaml.cpp
+  DEPS walkvio::sim walkvio::io)
+
+walkvio_add_test(test_sim_generator
+  SOURCES test_generator.cpp test_generator_motion.cpp test_preintegration_generated.cpp
+  DEPS walkvio::sim walkvio::io walkvio::imu opencv_video)

@@ -1,0 +1,34 @@
+#pragma once
+// Shared helpers of the motion tests: the project's profiles and the ANYmal C kinematics.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "walkvio/io/motion_profile_yaml.hpp"
+#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/sim/motion_profile.hpp"
+
+namespace walkvio::sim::testing {
+
+inline std::string sourcePath(const std::string& relative) {
+  return std::string(WALKVIO_SOURCE_DIR) + "/" + relative;
+}
+
+/// config/sim/motion_<name>.yaml.
+inline MotionProfile profile(const std::string& name) {
+  return io::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
+}
+
+inline legs::LegKinematics anymalC() {
+  return legs::LegKinematics(io::loadRobotConfig(sourcePath("config/robots/anymal_c.yaml")));
+}
+
+/// (roll, pitch, yaw) of R = Rz(yaw) Ry(pitch) Rx(roll).
+inline Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(-R(2, 0)),
+                         std::atan2(R(1, 0), R(0, 0)));
+}
+
+}  // namespace walkvio::sim::testing

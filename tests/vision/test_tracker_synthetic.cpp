@@ -1,0 +1,334 @@
+// Tracker on synthetic images with known motion: a random texture shifted by a known sub-pixel
+// amount per frame (left) and by a known disparity (right).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "synthetic_images.hpp"
+#include "walkvio/core/errors.hpp"
+#include "walkvio/vision/debug_draw.hpp"
+#include "walkvio/vision/feature_detection.hpp"
+#include "walkvio/vision/feature_tracker.hpp"
+
+namespace walkvio::vision {
+namespace {
+
+using testing::randomTexture;
+using testing::window;
+
+constexpr TimeNs kFramePeriodNs = 50'000'000;  // 20 Hz
+const cv::Size kImageSize(640, 480);
+
+CameraModel pinhole() { return CameraModel(CameraIntrinsics{}); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+TEST(TrackerSynthetic, KnownShiftGivesExactTracksMotionAndVelocity) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 3);
+  const Eigen::Vector2d shift(1.3, -0.7);  // content motion [px / frame]
+  const CameraModel camera = pinhole();
+  FeatureTracker tracker(TrackerOptions{}, camera);
+  std::map<std::uint64_t, int> previous_length;
+  for (int k = 0; k < 12; ++k) {
+    const cv::Point2d offset(80.0 - k * shift.x(), 80.0 - k * shift.y());
+    const FrameFeatures frame =
+        tracker.track(k * kFramePeriodNs, window(texture, offset, kImageSize));
+    ASSERT_EQ(frame.status, FrameStatus::kOk);
+    EXPECT_EQ(frame.right_status, FrameStatus::kNotProvided);
+    EXPECT_EQ(static_cast<int>(frame.features.size()), 150) << "frame " << k << " not replenished";
+    std::vector<double> errors;
+    std::map<std::uint64_t, int> lengths;
+    for (const FeatureObservation& f : frame.features) {
+      lengths[f.id] = f.track_length;
+      if (f.track_length < 2) continue;
+      ASSERT_EQ(previous_length.count(f.id), 1u) << "tracked id " << f.id << " was not in k-1";
+      EXPECT_EQ(f.track_length, previous_length[f.id] + 1);
+      errors.push_back((f.uv_left - f.uv_left_prev - shift).norm());
+      // Pinhole without distortion: velocity = pixel displacement / f / dt exactly.
+      const Eigen::Vector2d displacement = f.uv_left - f.uv_left_prev;
+      EXPECT_NEAR(f.velocity_left.x(), displacement.x() / camera.intrinsics().fx / 0.05, 1e-6);
+      EXPECT_NEAR(f.velocity_left.y(), displacement.y() / camera.intrinsics().fy / 0.05, 1e-6);
+    }
+    if (k > 0) {
+      EXPECT_GE(frame.num_motion_features, 140) << "frame " << k;
+      EXPECT_LT(median(errors), 0.05) << "frame " << k;
+      EXPECT_LT(*std::max_element(errors.begin(), errors.end()), 0.5) << "frame " << k;
+      EXPECT_LT((frame.mean_pixel_motion - shift).norm(), 0.02) << "frame " << k;
+    } else {
+      EXPECT_EQ(frame.num_motion_features, 0);
+      EXPECT_EQ(frame.mean_pixel_motion.norm(), 0.0);
+    }
+    EXPECT_TRUE(std::is_sorted(frame.features.begin(), frame.features.end(),
+                               [](const auto& a, const auto& b) { return a.id < b.id; }));
+    previous_length = lengths;
+  }
+}
+
+TEST(TrackerSynthetic, StereoMatchesAKnownDisparity) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 5);
+  const double disparity = 12.25;  // right camera at +x: content appears further left
+  const Se3 T_cam0_cam1(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  for (const int predicted_levels : {1, -1}) {
+    TrackerOptions options;
+    options.stereo_predicted_levels = predicted_levels;  // -1: never start at the last disparity
+    FeatureTracker tracker(options, pinhole(), pinhole(), T_cam0_cam1);
+    for (int k = 0; k < 5; ++k) {
+      const cv::Point2d offset(80.0 - 0.8 * k, 80.0 + 0.3 * k);
+      const cv::Mat left = window(texture, offset, kImageSize);
+      const cv::Mat right = window(texture, offset + cv::Point2d(disparity, 0.0), kImageSize);
+      const FrameFeatures frame = tracker.track(k * kFramePeriodNs, left, right);
+      ASSERT_EQ(frame.right_status, FrameStatus::kOk);
+      std::vector<double> errors;
+      int with_right_velocity = 0;
+      for (const FeatureObservation& f : frame.features) {
+        if (!f.has_right) continue;
+        errors.push_back((f.uv_right - f.uv_left + Eigen::Vector2d(disparity, 0.0)).norm());
+        if (f.velocity_right.norm() > 0.0) ++with_right_velocity;
+      }
+      EXPECT_EQ(frame.stats.num_stereo, static_cast<int>(errors.size()));
+      // Features within 'disparity' px of the left edge cannot be seen in the right image.
+      EXPECT_GE(errors.size(), 0.9 * frame.features.size()) << "frame " << k;
+      EXPECT_LT(median(errors), 0.05) << "frame " << k;
+      if (k > 0) {
+        EXPECT_GE(with_right_velocity, 100);
+      }
+    }
+  }
+}
+
+TEST(TrackerSynthetic, SwitchesFlowBackAndStereoTrackWork) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 7);
+  const Se3 T_cam0_cam1(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  TrackerOptions options;
+  options.flow_back = false;
+  options.stereo_track = false;
+  FeatureTracker tracker(options, pinhole(), pinhole(), T_cam0_cam1);
+  for (int k = 0; k < 3; ++k) {
+    const cv::Point2d offset(80.0 - 1.5 * k, 80.0);
+    const cv::Mat left = window(texture, offset, kImageSize);
+    const cv::Mat right = window(texture, offset + cv::Point2d(8.0, 0.0), kImageSize);
+    const FrameFeatures frame = tracker.track(k * kFramePeriodNs, left, right);
+    EXPECT_EQ(frame.right_status, FrameStatus::kNotProvided);
+    EXPECT_EQ(frame.stats.num_stereo, 0);
+    EXPECT_EQ(frame.stats.num_rejected_flow_back, 0);
+    if (k > 0) {
+      EXPECT_GE(frame.num_motion_features, 140);
+      EXPECT_LT((frame.mean_pixel_motion - Eigen::Vector2d(1.5, 0.0)).norm(), 0.02);
+    }
+  }
+  // With the check on, a frame of unrelated content loses its tracks to the check.
+  options.flow_back = true;
+  FeatureTracker checked(options, pinhole());
+  checked.track(0, window(texture, {80.0, 80.0}, kImageSize));
+  const FrameFeatures other = checked.track(
+      kFramePeriodNs, window(randomTexture(cv::Size(800, 640), 8), {80.0, 80.0}, kImageSize));
+  EXPECT_GT(other.stats.num_rejected_flow_back + other.stats.num_lost_klt +
+                other.stats.num_rejected_ransac,
+            100);
+}
+
+TEST(TrackerSynthetic, RansacRejectsAnIndependentlyMovingPatchAndCanBeSwitchedOff) {
+  // A sideways-moving camera over four depth bands: each band moves horizontally at its own
+  // speed (one epipolar geometry, horizontal lines, and no single homography, so F is unique).
+  // A patch moves vertically, against the epipolar geometry.
+  const cv::Mat background = randomTexture(cv::Size(800, 640), 11);
+  const cv::Mat object = randomTexture(cv::Size(800, 640), 12);
+  const std::vector<double> band_shift{3.0, 1.0, 2.0, 0.5};  // [px / frame]
+  const Eigen::Vector2d object_shift(0.0, 2.5);
+  const cv::Rect patch(220, 150, 200, 180);
+  auto frameImage = [&](int k) {
+    cv::Mat image(kImageSize, CV_8UC1);
+    for (std::size_t b = 0; b < band_shift.size(); ++b) {
+      const cv::Rect band(0, static_cast<int>(b) * 120, kImageSize.width, 120);
+      window(background, {80.0 - k * band_shift[b], 80.0}, kImageSize)(band).copyTo(image(band));
+    }
+    const cv::Mat moving =
+        window(object, {80.0 - k * object_shift.x(), 80.0 - k * object_shift.y()}, kImageSize);
+    moving(patch).copyTo(image(patch));
+    return image;
+  };
+  int rejected_with = 0;
+  int wrong_with = 0, wrong_without = 0;
+  for (const bool ransac : {true, false}) {
+    TrackerOptions options;
+    options.ransac = ransac;
+    FeatureTracker tracker(options, pinhole());
+    for (int k = 0; k < 6; ++k) {
+      const FrameFeatures frame = tracker.track(k * kFramePeriodNs, frameImage(k));
+      ASSERT_EQ(frame.status, FrameStatus::kOk);
+      for (const FeatureObservation& f : frame.features) {
+        if (f.track_length < 2) continue;
+        // Off the epipolar geometry: vertical motion (the patch moves 2.5 px down).
+        if (std::abs(f.uv_left.y() - f.uv_left_prev.y()) > 1.0)
+          ++(ransac ? wrong_with : wrong_without);
+      }
+      if (ransac) rejected_with += frame.stats.num_rejected_ransac;
+      if (!ransac) {
+        EXPECT_EQ(frame.stats.num_rejected_ransac, 0);
+      }
+    }
+  }
+  // Without RANSAC the patch corners survive as tracks against the epipolar geometry; with it
+  // they are rejected.
+  EXPECT_GE(wrong_without, 50);
+  EXPECT_LE(wrong_with, wrong_without / 10);
+  EXPECT_GE(rejected_with, 20);
+}
+
+TEST(TrackerSynthetic, EqualizeFindsCornersInALowContrastRegion) {
+  // Right half: texture with a flat histogram (CLAHE leaves it about as it is). Left half: the
+  // same kind of texture squeezed into 0..30 grey, whose corners are below 1 % of the strongest
+  // (quality_level) unless CLAHE stretches them.
+  cv::Mat image;
+  randomTexture(kImageSize, 21).convertTo(image, CV_8UC1);
+  const cv::Rect dark(0, 0, 320, 480), bright(320, 0, 320, 480);
+  cv::Mat flat;
+  cv::equalizeHist(image(bright), flat);
+  flat.copyTo(image(bright));
+  image(dark).convertTo(image(dark), CV_8UC1, 30.0 / 255.0);
+  int dark_plain = 0, dark_equalized = 0;
+  for (const bool equalize : {false, true}) {
+    TrackerOptions options;
+    options.equalize = equalize;
+    options.max_cnt = 400;  // room beyond what the bright half holds
+    FeatureTracker tracker(options, pinhole());
+    const FrameFeatures frame = tracker.track(0, image);
+    for (const FeatureObservation& f : frame.features) {
+      if (f.uv_left.x() < 300.0) ++(equalize ? dark_equalized : dark_plain);
+    }
+  }
+  EXPECT_LE(dark_plain, 5);
+  EXPECT_GE(dark_equalized, 40);
+}
+
+TEST(TrackerSynthetic, BadInputGivesAStatusAndLeavesTheTrackerUnchanged) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 31);
+  const Se3 T_cam0_cam1(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  FeatureTracker tracker(TrackerOptions{}, pinhole(), pinhole(), T_cam0_cam1);
+  const cv::Mat first = window(texture, {80.0, 80.0}, kImageSize);
+  const cv::Mat second = window(texture, {79.0, 80.0}, kImageSize);
+  ASSERT_EQ(tracker.track(1000, first, first).status, FrameStatus::kOk);
+
+  EXPECT_EQ(tracker.track(2000, cv::Mat()).status, FrameStatus::kEmptyImage);
+  EXPECT_EQ(tracker.track(2000, cv::Mat(240, 320, CV_8UC1, cv::Scalar(7))).status,
+            FrameStatus::kWrongImageSize);
+  EXPECT_EQ(tracker.track(2000, cv::Mat(480, 640, CV_16UC1, cv::Scalar(7))).status,
+            FrameStatus::kWrongImageType);
+  EXPECT_EQ(tracker.track(1000, second).status, FrameStatus::kStampNotIncreasing);
+  EXPECT_EQ(tracker.track(500, second).status, FrameStatus::kStampNotIncreasing);
+  EXPECT_TRUE(tracker.track(500, second).features.empty());
+
+  // Bad right image: the frame is tracked on the left only.
+  const FrameFeatures frame = tracker.track(2000, second, cv::Mat(10, 10, CV_8UC1));
+  ASSERT_EQ(frame.status, FrameStatus::kOk);
+  EXPECT_EQ(frame.right_status, FrameStatus::kWrongImageSize);
+  EXPECT_EQ(frame.stats.num_stereo, 0);
+  int tracked = 0;
+  for (const FeatureObservation& f : frame.features) {
+    EXPECT_FALSE(f.has_right);
+    if (f.track_length == 2) ++tracked;
+  }
+  EXPECT_GE(tracked, 140) << "tracks must continue across refused frames";
+  EXPECT_EQ(tracker.track(3000, second, cv::Mat()).right_status, FrameStatus::kEmptyImage);
+
+  // Colour input is converted.
+  cv::Mat colour;
+  cv::cvtColor(second, colour, cv::COLOR_GRAY2BGR);
+  EXPECT_EQ(tracker.track(4000, colour, colour).status, FrameStatus::kOk);
+}
+
+TEST(TrackerSynthetic, ResetForgetsTracksButKeepsIdsUnique) {
+  const cv::Mat image = window(randomTexture(cv::Size(800, 640), 41), {80.0, 80.0}, kImageSize);
+  FeatureTracker tracker(TrackerOptions{}, pinhole());
+  const FrameFeatures a = tracker.track(1000, image);
+  tracker.reset();
+  const FrameFeatures b = tracker.track(500, image);  // earlier stamps are fine after reset
+  ASSERT_EQ(b.status, FrameStatus::kOk);
+  ASSERT_FALSE(a.features.empty());
+  ASSERT_FALSE(b.features.empty());
+  EXPECT_GT(b.features.front().id, a.features.back().id);
+  for (const FeatureObservation& f : b.features) EXPECT_EQ(f.track_length, 1);
+}
+
+TEST(FeatureDetection, MaskGivesLongerTracksPriority) {
+  const std::vector<cv::Point2f> points{{100.f, 100.f}, {110.f, 100.f}, {300.f, 300.f}};
+  cv::Mat mask;
+  const std::vector<bool> keep = applyMinDistanceMask(points, {2, 9, 1}, 30, kImageSize, mask);
+  EXPECT_FALSE(keep[0]);  // within 30 px of the longer track 1
+  EXPECT_TRUE(keep[1]);
+  EXPECT_TRUE(keep[2]);
+  EXPECT_EQ(mask.at<unsigned char>(100, 110), 0);
+  EXPECT_EQ(mask.at<unsigned char>(100, 150), 255);
+  const std::vector<bool> ties = applyMinDistanceMask(points, {4, 4, 4}, 30, kImageSize, mask);
+  EXPECT_TRUE(ties[0]);
+  EXPECT_FALSE(ties[1]);
+}
+
+TEST(FeatureDetection, CornerDetectorGivesTheCornersOfGoodFeaturesToTrack) {
+  cv::Mat image;
+  randomTexture(kImageSize, 61).convertTo(image, CV_8UC1);
+  cv::Mat mask;
+  applyMinDistanceMask({{100.f, 100.f}, {400.f, 300.f}, {630.f, 20.f}}, {1, 1, 1}, 30, kImageSize,
+                       mask);
+  CornerDetector detector;
+  for (const int min_dist : {30, 12, 0}) {
+    for (const bool with_mask : {true, false}) {
+      TrackerOptions options;
+      options.min_dist = min_dist;
+      const cv::Mat m = with_mask ? mask : cv::Mat();
+      std::vector<cv::Point2f> expected;
+      cv::goodFeaturesToTrack(image, expected, 150, options.quality_level, options.min_dist, m,
+                              options.block_size);
+      // Twice: the reused buffers must not change the result.
+      for (int repeat = 0; repeat < 2; ++repeat) {
+        const std::vector<cv::Point2f> corners = detector.detect(image, m, 150, options);
+        ASSERT_EQ(corners.size(), expected.size()) << "min_dist " << min_dist;
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+          EXPECT_EQ(corners[i], expected[i]) << "corner " << i << ", min_dist " << min_dist;
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(detector.detect(image, mask, 0, TrackerOptions{}).empty());
+}
+
+TEST(TrackerSynthetic, DebugImageDrawsTracksSideBySide) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 51);
+  const Se3 T_cam0_cam1(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.05, 0.0, 0.0));
+  FeatureTracker tracker(TrackerOptions{}, pinhole(), pinhole(), T_cam0_cam1);
+  const cv::Mat left = window(texture, {80.0, 80.0}, kImageSize);
+  const cv::Mat right = window(texture, {90.0, 80.0}, kImageSize);
+  const FrameFeatures frame = tracker.track(0, left, right);
+  const cv::Mat debug = drawTracks(frame, left, right);
+  ASSERT_EQ(debug.type(), CV_8UC3);
+  EXPECT_EQ(debug.cols, 2 * left.cols);
+  EXPECT_EQ(debug.rows, left.rows);
+  // A new feature is drawn red, its right match green.
+  const FeatureObservation& f = frame.features.front();
+  const cv::Vec3b centre_left = debug.at<cv::Vec3b>(cvRound(f.uv_left.y()), cvRound(f.uv_left.x()));
+  EXPECT_EQ(centre_left, cv::Vec3b(0, 0, 255));
+  EXPECT_TRUE(drawTracks(frame, cv::Mat()).empty());
+  EXPECT_EQ(drawTracks(frame, left).cols, left.cols);
+}
+
+TEST(TrackerSynthetic, InvalidOptionsAndRigThrow) {
+  TrackerOptions options;
+  options.max_cnt = 0;
+  EXPECT_THROW(FeatureTracker(options, pinhole()), InvalidArgument);
+  options = TrackerOptions{};
+  options.window_size = 20;
+  EXPECT_THROW(FeatureTracker(options, pinhole()), InvalidArgument);
+  const Se3 leftwards(Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.05, 0.0, 0.0));
+  EXPECT_THROW(FeatureTracker(TrackerOptions{}, pinhole(), pinhole(), leftwards), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace walkvio::vision
