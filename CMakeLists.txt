@@ -27,7 +27,7 @@ endif()
 
 # Library modules, in dependency order (design section 3). A module folder that
 # does not exist yet is skipped so the build order of the issues can be followed.
-set(WALKVIO_MODULES "core;imu;vision;legs;sim;eval;io;estimator" CACHE STRING
+set(WALKVIO_MODULES "core;imu;vision;legs;sim;eval;estimator;io" CACHE STRING
   "Library modules to build (a developer may restrict the list while a module is being written)")
 foreach(module ${WALKVIO_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)

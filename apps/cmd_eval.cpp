@@ -68,8 +68,13 @@ int runEval(const EvalArgs& args) {
     log::info("wrote {}", args.json);
   }
   if (!args.plots.empty()) {
-    for (const std::string& png :
-         eval::writePlots(args.plots, std::filesystem::path(gt_path).stem().string(), results)) {
+    // Title: the sequence folder's name when --gt is a dataset folder, else the file's stem.
+    namespace fs = std::filesystem;
+    fs::path gt_arg = fs::path(args.gt).lexically_normal();
+    if (!gt_arg.has_filename()) gt_arg = gt_arg.parent_path();
+    const std::string title =
+        fs::is_directory(gt_arg) ? gt_arg.filename().string() : gt_arg.stem().string();
+    for (const std::string& png : eval::writePlots(args.plots, title, results)) {
       log::info("wrote {}", png);
     }
   }

@@ -14,6 +14,7 @@
 #include "walkvio/core/log.hpp"
 #include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/io/camera_yaml.hpp"
+#include "walkvio/io/estimator_config.hpp"
 #include "walkvio/io/euroc_images.hpp"
 #include "walkvio/io/imu_csv.hpp"
 #include "walkvio/io/trajectory_io.hpp"
@@ -71,10 +72,11 @@ int runDataset(const RunArgs& args) {
     throw InvalidArgument("--mode " + args.mode +
                           ": not available yet (this build implements vio)");
   }
-  if (!args.config.empty()) throw InvalidArgument("--config: not available yet");
   const fs::path mav0 = mav0Of(args.dataset);
-  const vision::CameraCalibration cal0 = io::readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string());
-  const vision::CameraCalibration cal1 = io::readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string());
+  const vision::CameraCalibration cal0 =
+      io::readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string());
+  const vision::CameraCalibration cal1 =
+      io::readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string());
   if (!cal0.T_body_cam || !cal1.T_body_cam) {
     throw ConfigError((mav0 / "cam0" / "sensor.yaml").string(), "T_BS", "missing");
   }
@@ -85,8 +87,16 @@ int runDataset(const RunArgs& args) {
   if (const auto noise = io::readEurocImuNoise((mav0 / "imu0" / "sensor.yaml").string())) {
     options.imu_noise = *noise;
   }
+  vision::TrackerOptions tracker_options;
+  if (!args.config.empty()) {
+    const io::ConfigOverrides overrides =
+        io::loadEstimatorConfig(args.config, options, tracker_options);
+    if (overrides.T_body_cam0 || overrides.T_body_cam1) {
+      log::info("{}: camera extrinsics taken from the config, not the dataset", args.config);
+    }
+  }
   const vision::CameraModel cam0(cal0.intrinsics), cam1(cal1.intrinsics);
-  estimator::VioPipeline pipeline(options, vision::TrackerOptions{}, cam0, cam1);
+  estimator::VioPipeline pipeline(options, tracker_options, cam0, cam1);
 
   const std::vector<ImuSample> imu = io::readEurocImu((mav0 / "imu0" / "data.csv").string());
   const io::StereoImageList images = io::readEurocStereoImages(mav0.string());
@@ -164,7 +174,8 @@ Command addRunCommand(CLI::App& root) {
   app->add_option("--mode", args->mode, "vio, vio-leg, walk-vio or leg-inertial")
       ->check(CLI::IsMember({"vio", "vio-leg", "walk-vio", "leg-inertial"}))
       ->capture_default_str();
-  app->add_option("--config", args->config, "Estimator configuration (YAML)");
+  app->add_option("--config", args->config,
+                  "Estimator configuration: ours (config/estimator.yaml) or a VINS-Fusion file");
   app->add_option("--stats", args->stats, "Write per-frame statistics as JSON");
   app->add_option("--max-seconds", args->max_seconds, "Stop after this many seconds of data");
   return {app, [args] { return runDataset(*args); }};

@@ -1,6 +1,7 @@
 // walkvio: the command-line front end (design section 6). Thin: parses flags, calls the library.
-#include <CLI/CLI.hpp>
 #include <glog/logging.h>
+
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <vector>

@@ -1,7 +1,8 @@
 #pragma once
-// Synthetic stereo feature tracks for estimator tests: landmarks on the walls of a 20 m x 20 m room,
-// projected into a forward-looking stereo pair (fx = fy = 385.75, 640 x 480, 5 cm baseline) along a
-// closed-form trajectory, with Gaussian pixel noise; ids persist while a landmark stays in view.
+// Synthetic stereo feature tracks for estimator tests: landmarks on the walls of a 20 m x 20 m
+// room, projected into a forward-looking stereo pair (fx = fy = 385.75, 640 x 480, 5 cm baseline)
+// along a closed-form trajectory, with Gaussian pixel noise; ids persist while a landmark stays in
+// view.
 
 #include <map>
 #include <random>
@@ -27,10 +28,18 @@ struct SyntheticStereo {
     for (int i = 0; i < 3000; ++i) {
       const double s = along(rng), z = height_m(rng);
       switch (i % 4) {
-        case 0: landmarks.emplace_back(10.0, s, z); break;
-        case 1: landmarks.emplace_back(-10.0, s, z); break;
-        case 2: landmarks.emplace_back(s, 10.0, z); break;
-        default: landmarks.emplace_back(s, -10.0, z); break;
+        case 0:
+          landmarks.emplace_back(10.0, s, z);
+          break;
+        case 1:
+          landmarks.emplace_back(-10.0, s, z);
+          break;
+        case 2:
+          landmarks.emplace_back(s, 10.0, z);
+          break;
+        default:
+          landmarks.emplace_back(s, -10.0, z);
+          break;
       }
     }
   }

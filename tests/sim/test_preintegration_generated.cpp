@@ -24,7 +24,8 @@ Window preintegrateOneSecond(const std::string& motion, double imu_rate_hz) {
   std::vector<ImuSample> samples;
   SimStream stream = gen.stream();
   while (const auto m = stream.next()) {
-    if (const auto* s = std::get_if<ImuSample>(&*m); s != nullptr && s->t_ns >= ti && s->t_ns <= tj) {
+    if (const auto* s = std::get_if<ImuSample>(&*m);
+        s != nullptr && s->t_ns >= ti && s->t_ns <= tj) {
       samples.push_back(*s);
     }
     if (stampOf(*m) > tj) break;

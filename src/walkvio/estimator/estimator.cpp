@@ -16,9 +16,12 @@ namespace walkvio::estimator {
 
 std::string toString(EstimatorStatus status) {
   switch (status) {
-    case EstimatorStatus::kInitializing: return "initializing";
-    case EstimatorStatus::kTracking: return "tracking";
-    case EstimatorStatus::kReset: return "reset";
+    case EstimatorStatus::kInitializing:
+      return "initializing";
+    case EstimatorStatus::kTracking:
+      return "tracking";
+    case EstimatorStatus::kReset:
+      return "reset";
   }
   return "unknown";
 }
@@ -144,7 +147,9 @@ bool Estimator::integrateTo(TimeNs t_img) {
                                                    prev_state.gyro_bias, options_.imu_noise);
   // Each piece is tagged with the raw sample spacing around it, so interpolation across dropped
   // samples does not pass for measured motion.
-  const auto spacing = [this](std::size_t a) { return nsToSeconds(imu_[a + 1].t_ns - imu_[a].t_ns); };
+  const auto spacing = [this](std::size_t a) {
+    return nsToSeconds(imu_[a + 1].t_ns - imu_[a].t_ns);
+  };
   for (++k; k < imu_.size() && imu_[k].t_ns < t_img; ++k) pre->integrate(imu_[k], spacing(k - 1));
   if (k >= imu_.size()) return false;
   pre->integrate(imu_[k].t_ns == t_img ? imu_[k] : imu::interpolate(imu_[k - 1], imu_[k], t_img),
@@ -184,7 +189,8 @@ void Estimator::initializeFirstFrame(TimeNs t_img) {
         ++n;
       }
     }
-    s.q_world_body = gravityAlignedRotation(n > 0 ? Eigen::Vector3d(sum / n) : imu_.front().accel_m_s2);
+    s.q_world_body =
+        gravityAlignedRotation(n > 0 ? Eigen::Vector3d(sum / n) : imu_.front().accel_m_s2);
   }
   newest_ = 0;
   window_.setNav(0, s);
@@ -231,8 +237,8 @@ bool Estimator::initializeWithPnP() {
                      (track.observations.front().x_left * track.depth_m));
     xy.push_back(track.observations.back().x_left.head<2>());
   }
-  const auto T_world_cam =
-      solvePnP(points, xy, poses.T_world_cam0[static_cast<std::size_t>(s)], options_.focal_length_px);
+  const auto T_world_cam = solvePnP(points, xy, poses.T_world_cam0[static_cast<std::size_t>(s)],
+                                    options_.focal_length_px);
   if (!T_world_cam) return false;
   NavState state = window_.nav(s);
   const Se3 T_world_body = *T_world_cam * window_.T_body_cam_of(0).inverse();
@@ -253,7 +259,7 @@ void Estimator::finishInitialization() {
   for (int i = 1; i <= newest_; ++i) {
     const NavState prev = window_.nav(i - 1);
     window_.preintegration[static_cast<std::size_t>(i)]->repropagate(prev.accel_bias,
-                                                                    prev.gyro_bias);
+                                                                     prev.gyro_bias);
   }
   // Velocities from the PnP positions (central differences, one-sided at the ends).
   for (int i = 0; i <= newest_; ++i) {
@@ -283,10 +289,9 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   } else {
     ++newest_;
   }
-  const bool keyframe = features_.addFrame(newest_, frame, window_.td[0], options_.focal_length_px,
-                                           options_.keyframe.min_parallax_px,
-                                           options_.keyframe.min_tracked,
-                                           options_.keyframe.min_long_tracks);
+  const bool keyframe = features_.addFrame(
+      newest_, frame, window_.td[0], options_.focal_length_px, options_.keyframe.min_parallax_px,
+      options_.keyframe.min_tracked, options_.keyframe.min_long_tracks);
   result.keyframe = keyframe;
   const int W = options_.window_size;
 
@@ -325,7 +330,8 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   const EstimatorState previous = stateOf(newest_ - 1);
   features_.triangulate(cameraPoses(), options_.max_depth_m);
   const bool solved = optimize(result);
-  const auto failure = solved ? detectFailure(previous) : std::optional<std::string>("solver failed");
+  const auto failure =
+      solved ? detectFailure(previous) : std::optional<std::string>("solver failed");
   if (failure) {
     result.status = EstimatorStatus::kReset;
     result.message = *failure;
@@ -384,8 +390,9 @@ bool Estimator::optimize(FrameResult& result) {
                              window_.speed_bias[static_cast<std::size_t>(i)].data());
   }
 
-  const Eigen::Matrix2d sqrt_info =
-      options_.focal_length_px / options_.solver.reprojection_sigma_px * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d sqrt_info = options_.focal_length_px /
+                                    options_.solver.reprojection_sigma_px *
+                                    Eigen::Matrix2d::Identity();
   inverse_depth_.clear();
   inverse_depth_ids_.clear();
   inverse_depth_.reserve(features_.features().size());  // addresses must stay put
@@ -415,8 +422,8 @@ bool Estimator::optimize(FrameResult& result) {
         if (k > 0) {
           problem.AddResidualBlock(
               new ReprojectionTwoFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
-              reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0,
-              ext1, lambda, td);
+              reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0, ext1,
+              lambda, td);
         } else {
           problem.AddResidualBlock(
               new ReprojectionOneFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
@@ -470,7 +477,8 @@ void Estimator::holdGauge(const NavState& oldest_before) {
   const Eigen::Quaterniond q_diff(R_diff);
   for (int i = 0; i <= newest_; ++i) {
     NavState s = window_.nav(i);
-    s.p_world_body = R_diff * (s.p_world_body - oldest_after.p_world_body) + oldest_before.p_world_body;
+    s.p_world_body =
+        R_diff * (s.p_world_body - oldest_after.p_world_body) + oldest_before.p_world_body;
     s.q_world_body = (q_diff * s.q_world_body).normalized();
     s.v_world_body = R_diff * s.v_world_body;
     window_.setNav(i, s);
@@ -528,8 +536,7 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
   if (now.gyro_bias.norm() > f.max_gyro_bias) {
     return "gyroscope bias " + std::to_string(now.gyro_bias.norm()) + " rad/s too large";
   }
-  const double jump =
-      (now.T_world_body.translation() - previous.T_world_body.translation()).norm();
+  const double jump = (now.T_world_body.translation() - previous.T_world_body.translation()).norm();
   if (jump > f.max_position_jump_m) {
     return "position jumped " + std::to_string(jump) + " m between frames";
   }
@@ -580,20 +587,22 @@ void Estimator::marginalizeOldest() {
   if (prior_) {
     std::vector<bool> drop;
     for (double* b : prior_blocks_) drop.push_back(b == pose0 || b == sb0);
-    marginalizer.addTerm({std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_,
-                          drop});
+    marginalizer.addTerm(
+        {std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_, drop});
   } else {
-    marginalizer.addTerm({std::shared_ptr<const ceres::CostFunction>(makeBiasPrior()), nullptr,
-                          {sb0}, {true}});
+    marginalizer.addTerm(
+        {std::shared_ptr<const ceres::CostFunction>(makeBiasPrior()), nullptr, {sb0}, {true}});
   }
   const auto& pre1 = window_.preintegration[1];
   if (pre1 && pre1->deltaTimeS() <= kMaxPreintegrationS) {
-    marginalizer.addTerm({std::make_shared<ImuFactor>(*pre1, g_world), nullptr,
+    marginalizer.addTerm({std::make_shared<ImuFactor>(*pre1, g_world),
+                          nullptr,
                           {pose0, sb0, window_.pose[1].data(), window_.speed_bias[1].data()},
                           {true, true, false, false}});
   }
-  const Eigen::Matrix2d sqrt_info =
-      options_.focal_length_px / options_.solver.reprojection_sigma_px * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d sqrt_info = options_.focal_length_px /
+                                    options_.solver.reprojection_sigma_px *
+                                    Eigen::Matrix2d::Identity();
   std::shared_ptr<const ceres::LossFunction> loss(reprojection_loss_.get(),
                                                   [](const ceres::LossFunction*) {});
   double* ext0 = window_.T_body_cam[0].data();
@@ -608,20 +617,25 @@ void Estimator::marginalizeOldest() {
       const FeatureFrameObservation& obs = track.observations[k];
       double* pose_j = window_.pose[k].data();
       if (k > 0) {
-        marginalizer.addTerm(
-            {std::make_shared<ReprojectionTwoFrameOneCamFactor>(makePair(anchor, obs, false, sqrt_info)),
-             loss, {pose0, pose_j, ext0, lambda, td}, {true, false, false, true, false}});
+        marginalizer.addTerm({std::make_shared<ReprojectionTwoFrameOneCamFactor>(
+                                  makePair(anchor, obs, false, sqrt_info)),
+                              loss,
+                              {pose0, pose_j, ext0, lambda, td},
+                              {true, false, false, true, false}});
       }
       if (obs.stereo) {
         if (k > 0) {
-          marginalizer.addTerm(
-              {std::make_shared<ReprojectionTwoFrameTwoCamFactor>(makePair(anchor, obs, true, sqrt_info)),
-               loss, {pose0, pose_j, ext0, ext1, lambda, td},
-               {true, false, false, false, true, false}});
+          marginalizer.addTerm({std::make_shared<ReprojectionTwoFrameTwoCamFactor>(
+                                    makePair(anchor, obs, true, sqrt_info)),
+                                loss,
+                                {pose0, pose_j, ext0, ext1, lambda, td},
+                                {true, false, false, false, true, false}});
         } else {
-          marginalizer.addTerm(
-              {std::make_shared<ReprojectionOneFrameTwoCamFactor>(makePair(anchor, obs, true, sqrt_info)),
-               loss, {ext0, ext1, lambda, td}, {false, false, true, false}});
+          marginalizer.addTerm({std::make_shared<ReprojectionOneFrameTwoCamFactor>(
+                                    makePair(anchor, obs, true, sqrt_info)),
+                                loss,
+                                {ext0, ext1, lambda, td},
+                                {false, false, true, false}});
         }
       }
     }
@@ -663,8 +677,8 @@ void Estimator::marginalizeSecondNewest() {
   Marginalizer marginalizer;
   for (auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
   for (auto& ext : window_.T_body_cam) marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
-  marginalizer.addTerm({std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_,
-                        drop});
+  marginalizer.addTerm(
+      {std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_, drop});
   auto prior = marginalizer.marginalize();
   prior_blocks_.clear();
   if (!prior) {
@@ -703,7 +717,8 @@ void Estimator::slideOldest() {
 }
 
 void Estimator::slideSecondNewest() {
-  const std::size_t s = static_cast<std::size_t>(newest_ - 1), n = static_cast<std::size_t>(newest_);
+  const std::size_t s = static_cast<std::size_t>(newest_ - 1),
+                    n = static_cast<std::size_t>(newest_);
   auto& merged = window_.preintegration[s];
   const auto& last = window_.preintegration[n];
   if (merged && last) {

@@ -46,9 +46,9 @@ struct FrameResult {
   std::optional<EstimatorState> state;  ///< body state at the frame (once initialized)
   double solver_ms = 0.0;
   int solver_iterations = 0;
-  int num_features = 0;            ///< features of this frame
-  int num_window_features = 0;     ///< features in the optimization
-  std::string message;             ///< reason of a reset, etc.
+  int num_features = 0;         ///< features of this frame
+  int num_window_features = 0;  ///< features in the optimization
+  std::string message;          ///< reason of a reset, etc.
 };
 
 class Estimator {
@@ -102,22 +102,22 @@ class Estimator {
   std::function<void(const FrameResult&)> frame_callback_;
   std::function<void(const EstimatorState&)> imu_rate_callback_;
 
-  std::deque<ImuSample> imu_;               ///< samples not yet older than the newest frame
+  std::deque<ImuSample> imu_;  ///< samples not yet older than the newest frame
   std::deque<vision::FrameFeatures> frame_queue_;
   WindowState window_;
   FeatureManager features_;
-  int newest_ = -1;                         ///< slot of the newest frame; -1: empty window
+  int newest_ = -1;  ///< slot of the newest frame; -1: empty window
   bool initialized_ = false;
   int reset_count_ = 0;
   int lost_frames_ = 0;
-  std::optional<EstimatorState> restart_from_;  ///< last good state after a reset
+  std::optional<EstimatorState> restart_from_;                  ///< last good state after a reset
   Eigen::Vector3d bias_prior_accel_ = Eigen::Vector3d::Zero();  ///< biases the first window is
   Eigen::Vector3d bias_prior_gyro_ = Eigen::Vector3d::Zero();   ///< held to (before any prior)
 
-  std::vector<std::array<double, 1>> inverse_depth_;   ///< blocks of the last optimization
+  std::vector<std::array<double, 1>> inverse_depth_;  ///< blocks of the last optimization
   std::vector<std::uint64_t> inverse_depth_ids_;
   std::shared_ptr<const MarginalizationPrior> prior_;
-  std::vector<double*> prior_blocks_;       ///< current addresses of the prior's blocks
+  std::vector<double*> prior_blocks_;  ///< current addresses of the prior's blocks
   std::unique_ptr<ceres::LossFunction> reprojection_loss_;
   PoseManifold pose_manifold_;
 

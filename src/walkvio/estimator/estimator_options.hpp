@@ -10,8 +10,8 @@
 namespace walkvio::estimator {
 
 struct SolverOptions {
-  int max_num_iterations = 8;        ///< per window optimization (VINS max_num_iterations)
-  double max_solver_time_s = 0.04;   ///< wall-time budget per optimization (VINS max_solver_time)
+  int max_num_iterations = 8;          ///< per window optimization (VINS max_num_iterations)
+  double max_solver_time_s = 0.04;     ///< wall-time budget per optimization (VINS max_solver_time)
   double reprojection_huber_px = 1.0;  ///< Huber threshold on the weighted reprojection residual
   double reprojection_sigma_px = 1.5;  ///< pixel noise behind the reprojection weight focal/sigma
 };
@@ -23,33 +23,33 @@ struct KeyframeOptions {
 };
 
 struct FailureOptions {
-  bool enabled = true;                ///< VINS ships it disabled; ours works and is tested
-  double max_accel_bias = 2.5;        ///< [m/s^2]
-  double max_gyro_bias = 1.0;         ///< [rad/s]
-  double max_position_jump_m = 1.0;   ///< between consecutive optimizations
+  bool enabled = true;               ///< VINS ships it disabled; ours works and is tested
+  double max_accel_bias = 2.5;       ///< [m/s^2]
+  double max_gyro_bias = 1.0;        ///< [rad/s]
+  double max_position_jump_m = 1.0;  ///< between consecutive optimizations
   double max_rotation_jump_deg = 50.0;
-  int min_tracked_features = 4;       ///< fewer in the newest frame for `lost_frames` frames: failure
+  int min_tracked_features = 4;  ///< fewer in the newest frame for `lost_frames` frames: failure
   int lost_frames = 10;
 };
 
 struct EstimatorOptions {
-  int window_size = 10;                 ///< frames in the window besides the newest (VINS WINDOW_SIZE)
-  double gravity_m_s2 = 9.81;           ///< VINS g_norm
-  imu::ImuNoise imu_noise;              ///< VINS acc_n, gyr_n, acc_w, gyr_w (as densities)
-  Se3 T_body_cam0;                      ///< VINS body_T_cam0
-  Se3 T_body_cam1;                      ///< VINS body_T_cam1
-  double focal_length_px = 385.75;      ///< for the reprojection weight
-  bool estimate_extrinsics = false;     ///< VINS estimate_extrinsic
-  bool estimate_td = false;             ///< VINS estimate_td
-  double td_s = 0.0;                    ///< camera stamp + td = IMU time (VINS td)
-  int min_observations = 4;             ///< frames a feature needs to enter the optimization
-  double init_depth_m = 5.0;            ///< depth of features that cannot be triangulated
-  double outlier_reprojection_px = 3.0; ///< features with a larger mean error are removed
-  double max_depth_m = 60.0;            ///< triangulated points farther away are not used
+  int window_size = 10;              ///< frames in the window besides the newest (VINS WINDOW_SIZE)
+  double gravity_m_s2 = 9.81;        ///< VINS g_norm
+  imu::ImuNoise imu_noise;           ///< VINS acc_n, gyr_n, acc_w, gyr_w (as densities)
+  Se3 T_body_cam0;                   ///< VINS body_T_cam0
+  Se3 T_body_cam1;                   ///< VINS body_T_cam1
+  double focal_length_px = 385.75;   ///< for the reprojection weight
+  bool estimate_extrinsics = false;  ///< VINS estimate_extrinsic
+  bool estimate_td = false;          ///< VINS estimate_td
+  double td_s = 0.0;                 ///< camera stamp + td = IMU time (VINS td)
+  int min_observations = 4;          ///< frames a feature needs to enter the optimization
+  double init_depth_m = 5.0;         ///< depth of features that cannot be triangulated
+  double outlier_reprojection_px = 3.0;   ///< features with a larger mean error are removed
+  double max_depth_m = 60.0;              ///< triangulated points farther away are not used
   double initial_accel_bias_sigma = 0.1;  ///< [m/s^2] prior on b_a of the first window
   double initial_gyro_bias_sigma = 0.01;  ///< [rad/s] prior on b_g of the first window
-  double repropagate_accel_bias = 0.1;  ///< [m/s^2] bias change that triggers re-integration
-  double repropagate_gyro_bias = 0.01;  ///< [rad/s]
+  double repropagate_accel_bias = 0.1;    ///< [m/s^2] bias change that triggers re-integration
+  double repropagate_gyro_bias = 0.01;    ///< [rad/s]
   SolverOptions solver;
   KeyframeOptions keyframe;
   FailureOptions failure;

@@ -7,8 +7,7 @@ namespace walkvio::estimator {
 VioPipeline::VioPipeline(const EstimatorOptions& options,
                          const vision::TrackerOptions& tracker_options,
                          const vision::CameraModel& cam0, const vision::CameraModel& cam1)
-    : tracker_(tracker_options, cam0, cam1,
-               options.T_body_cam0.inverse() * options.T_body_cam1),
+    : tracker_(tracker_options, cam0, cam1, options.T_body_cam0.inverse() * options.T_body_cam1),
       estimator_(options) {
   estimator_.setFrameCallback([this](const FrameResult& result) {
     // Frames reach the estimator in order; match the result to the oldest pending frame.

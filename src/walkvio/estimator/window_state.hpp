@@ -31,7 +31,9 @@ struct WindowState {
     return navStateFromParameters(pose[static_cast<std::size_t>(i)].data(),
                                   speed_bias[static_cast<std::size_t>(i)].data());
   }
-  Se3 T_world_body(int i) const { return poseFromParameters(pose[static_cast<std::size_t>(i)].data()); }
+  Se3 T_world_body(int i) const {
+    return poseFromParameters(pose[static_cast<std::size_t>(i)].data());
+  }
   void setNav(int i, const NavState& s) {
     poseToParameters(Se3(s.q_world_body, s.p_world_body), pose[static_cast<std::size_t>(i)].data());
     auto& sb = speed_bias[static_cast<std::size_t>(i)];
@@ -39,7 +41,9 @@ struct WindowState {
     Eigen::Map<Eigen::Vector3d>{sb.data() + 3} = s.accel_bias;
     Eigen::Map<Eigen::Vector3d>{sb.data() + 6} = s.gyro_bias;
   }
-  Se3 T_body_cam_of(int c) const { return poseFromParameters(T_body_cam[static_cast<std::size_t>(c)].data()); }
+  Se3 T_body_cam_of(int c) const {
+    return poseFromParameters(T_body_cam[static_cast<std::size_t>(c)].data());
+  }
 
   std::vector<TimeNs> t_ns;
   std::vector<std::array<double, 7>> pose;

@@ -12,5 +12,6 @@ walkvio_add_library(io
     sim_config_yaml.cpp
     dataset_writer.cpp
     dataset_writer_settings.cpp
-  PUBLIC_DEPS walkvio::core walkvio::imu walkvio::legs walkvio::sim walkvio::vision
+    estimator_config.cpp
+  PUBLIC_DEPS walkvio::core walkvio::imu walkvio::legs walkvio::sim walkvio::vision walkvio::estimator
   PRIVATE_DEPS yaml-cpp ${OpenCV_LIBS})

@@ -1,0 +1,246 @@
+#include "walkvio/io/estimator_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <set>
+
+#include "walkvio/core/errors.hpp"
+
+namespace walkvio::io {
+
+namespace {
+
+/// A YAML mapping whose keys must all be known: read() what exists, finish() rejects the rest.
+class Section {
+ public:
+  /// `node` absent (undefined or null): every read keeps the defaults.
+  Section(const YAML::Node& node, std::string file, std::string prefix)
+      : present_(node.IsDefined() && !node.IsNull()),
+        node_(node),
+        file_(std::move(file)),
+        prefix_(std::move(prefix)) {
+    if (present_ && !node_.IsMap()) {
+      throw ConfigError(file_, prefix_.empty() ? "<top>" : prefix_.substr(0, prefix_.size() - 1),
+                        "expected a mapping");
+    }
+  }
+  template <typename T>
+  void read(const std::string& key, T& value) {
+    used_.insert(key);
+    if (!present_) return;
+    const YAML::Node child = node_[key];
+    if (!child.IsDefined()) return;
+    try {
+      value = child.as<T>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(file_, prefix_ + key, "has the wrong type");
+    }
+  }
+  Section section(const std::string& key) {
+    used_.insert(key);
+    return Section(present_ ? node_[key] : YAML::Node(YAML::NodeType::Undefined), file_,
+                   prefix_ + key + ".");
+  }
+  void finish() const {
+    if (!present_) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!used_.count(key)) throw ConfigError(file_, prefix_ + key, "unknown key");
+    }
+  }
+
+ private:
+  bool present_;
+  const YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string> used_;
+};
+
+void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::TrackerOptions& t) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ParseError(path, "cannot open file");
+  } catch (const YAML::Exception& e) {
+    throw ParseError(path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
+  }
+  Section top(root, path, "");
+  Section est = top.section("estimator");
+  est.read("window_size", o.window_size);
+  est.read("gravity_m_s2", o.gravity_m_s2);
+  est.read("estimate_extrinsics", o.estimate_extrinsics);
+  est.read("estimate_td", o.estimate_td);
+  est.read("td_s", o.td_s);
+  est.read("min_observations", o.min_observations);
+  est.read("init_depth_m", o.init_depth_m);
+  est.read("outlier_reprojection_px", o.outlier_reprojection_px);
+  est.read("max_depth_m", o.max_depth_m);
+  est.read("initial_accel_bias_sigma", o.initial_accel_bias_sigma);
+  est.read("initial_gyro_bias_sigma", o.initial_gyro_bias_sigma);
+  est.read("repropagate_accel_bias", o.repropagate_accel_bias);
+  est.read("repropagate_gyro_bias", o.repropagate_gyro_bias);
+  Section solver = est.section("solver");
+  solver.read("max_num_iterations", o.solver.max_num_iterations);
+  solver.read("max_solver_time_s", o.solver.max_solver_time_s);
+  solver.read("reprojection_huber_px", o.solver.reprojection_huber_px);
+  solver.read("reprojection_sigma_px", o.solver.reprojection_sigma_px);
+  solver.finish();
+  Section key = est.section("keyframe");
+  key.read("min_parallax_px", o.keyframe.min_parallax_px);
+  key.read("min_tracked", o.keyframe.min_tracked);
+  key.read("min_long_tracks", o.keyframe.min_long_tracks);
+  key.finish();
+  Section fail = est.section("failure");
+  fail.read("enabled", o.failure.enabled);
+  fail.read("max_accel_bias", o.failure.max_accel_bias);
+  fail.read("max_gyro_bias", o.failure.max_gyro_bias);
+  fail.read("max_position_jump_m", o.failure.max_position_jump_m);
+  fail.read("max_rotation_jump_deg", o.failure.max_rotation_jump_deg);
+  fail.read("min_tracked_features", o.failure.min_tracked_features);
+  fail.read("lost_frames", o.failure.lost_frames);
+  fail.finish();
+  est.finish();
+  Section imu = top.section("imu");
+  imu.read("accel_noise_density", o.imu_noise.accel_noise_density);
+  imu.read("gyro_noise_density", o.imu_noise.gyro_noise_density);
+  imu.read("accel_random_walk", o.imu_noise.accel_random_walk);
+  imu.read("gyro_random_walk", o.imu_noise.gyro_random_walk);
+  imu.read("max_sample_gap_s", o.imu_noise.max_sample_gap_s);
+  imu.read("gap_accel_sigma", o.imu_noise.gap_accel_sigma);
+  imu.read("gap_gyro_sigma", o.imu_noise.gap_gyro_sigma);
+  imu.finish();
+  Section tr = top.section("tracker");
+  tr.read("max_cnt", t.max_cnt);
+  tr.read("min_dist", t.min_dist);
+  tr.read("quality_level", t.quality_level);
+  tr.read("block_size", t.block_size);
+  tr.read("pyramid_levels", t.pyramid_levels);
+  tr.read("window_size", t.window_size);
+  tr.read("flow_back", t.flow_back);
+  tr.read("flow_back_threshold", t.flow_back_threshold);
+  tr.read("ransac", t.ransac);
+  tr.read("F_threshold", t.F_threshold);
+  tr.read("equalize", t.equalize);
+  tr.read("stereo_track", t.stereo_track);
+  tr.read("stereo_max_vertical_px", t.stereo_max_vertical_px);
+  tr.finish();
+  top.finish();
+  if (o.window_size < 2) throw ConfigError(path, "estimator.window_size", "must be >= 2");
+}
+
+/// Keys of VINS-Fusion configs that have no meaning here (ROS topics, outputs, calibration files
+/// read from the dataset instead, loop closure, threads).
+const std::set<std::string>& ignoredVinsKeys() {
+  static const std::set<std::string> kKeys{"imu",
+                                           "num_of_cam",
+                                           "imu_topic",
+                                           "image0_topic",
+                                           "image1_topic",
+                                           "output_path",
+                                           "cam0_calib",
+                                           "cam1_calib",
+                                           "image_width",
+                                           "image_height",
+                                           "multiple_thread",
+                                           "show_track",
+                                           "freq",
+                                           "load_previous_pose_graph",
+                                           "pose_graph_save_path",
+                                           "save_image",
+                                           "use_imu",
+                                           "focal_length",
+                                           "loop_closure",
+                                           "fast_relocalization",
+                                           "pose_graph_result_path"};
+  return kKeys;
+}
+
+ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
+                         vision::TrackerOptions& t) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
+  }
+  if (!fs.isOpened()) throw ParseError(path, "cannot open file");
+  ConfigOverrides overrides;
+  const auto number = [&](const cv::FileNode& n, const std::string& key) {
+    if (!n.isReal() && !n.isInt()) throw ConfigError(path, key, "expected a number");
+    return static_cast<double>(n);
+  };
+  const auto matrix = [&](const cv::FileNode& n, const std::string& key) {
+    cv::Mat m;
+    n >> m;
+    if (m.rows != 4 || m.cols != 4) throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
+    Eigen::Matrix4d T;
+    cv::cv2eigen(m, T);
+    return Se3(Eigen::Matrix3d(T.topLeftCorner<3, 3>()), Eigen::Vector3d(T.topRightCorner<3, 1>()));
+  };
+  for (const cv::FileNode& n : fs.root()) {
+    const std::string key = n.name();
+    if (ignoredVinsKeys().count(key)) continue;
+    if (key == "max_cnt")
+      t.max_cnt = static_cast<int>(number(n, key));
+    else if (key == "min_dist")
+      t.min_dist = static_cast<int>(number(n, key));
+    else if (key == "F_threshold")
+      t.F_threshold = number(n, key);
+    else if (key == "flow_back")
+      t.flow_back = number(n, key) != 0.0;
+    else if (key == "equalize")
+      t.equalize = number(n, key) != 0.0;
+    else if (key == "max_solver_time")
+      o.solver.max_solver_time_s = number(n, key);
+    else if (key == "max_num_iterations")
+      o.solver.max_num_iterations = static_cast<int>(number(n, key));
+    else if (key == "keyframe_parallax")
+      o.keyframe.min_parallax_px = number(n, key);
+    else if (key == "acc_n")
+      o.imu_noise.accel_noise_density = number(n, key);
+    else if (key == "gyr_n")
+      o.imu_noise.gyro_noise_density = number(n, key);
+    else if (key == "acc_w")
+      o.imu_noise.accel_random_walk = number(n, key);
+    else if (key == "gyr_w")
+      o.imu_noise.gyro_random_walk = number(n, key);
+    else if (key == "g_norm")
+      o.gravity_m_s2 = number(n, key);
+    else if (key == "estimate_extrinsic")
+      o.estimate_extrinsics = number(n, key) != 0.0;
+    else if (key == "estimate_td")
+      o.estimate_td = number(n, key) != 0.0;
+    else if (key == "td")
+      o.td_s = number(n, key);
+    else if (key == "body_T_cam0") {
+      o.T_body_cam0 = matrix(n, key);
+      overrides.T_body_cam0 = true;
+    } else if (key == "body_T_cam1") {
+      o.T_body_cam1 = matrix(n, key);
+      overrides.T_body_cam1 = true;
+    } else {
+      throw ConfigError(path, key, "unknown key (not a VINS-Fusion setting walk-vio knows)");
+    }
+  }
+  return overrides;
+}
+
+}  // namespace
+
+ConfigOverrides loadEstimatorConfig(const std::string& path, estimator::EstimatorOptions& options,
+                                    vision::TrackerOptions& tracker) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path, "cannot open file");
+  std::string first;
+  std::getline(in, first);
+  if (first.rfind("%YAML", 0) == 0) return loadVins(path, options, tracker);
+  loadOurs(path, options, tracker);
+  return {};
+}
+
+}  // namespace walkvio::io
