@@ -4,6 +4,7 @@
 estimator:
   window_size: 10                 # frames in the window besides the newest (VINS WINDOW_SIZE)
   gravity_m_s2: 9.81              # VINS g_norm
+  use_imu: true                   # false: stereo-only odometry, IMU factors off (VINS use_imu)
   estimate_extrinsics: false      # camera-IMU extrinsics as free parameters (VINS estimate_extrinsic)
   estimate_td: false              # camera-IMU time offset as a free parameter (VINS estimate_td)
   td_s: 0.0                       # camera stamp + td = IMU time [s]

@@ -13,3 +13,9 @@ if(TARGET walkvio_eval)
     DEPS walkvio::estimator walkvio::eval)
   target_include_directories(test_estimator_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
 endif()
+
+if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
+  walkvio_add_test(test_estimator_generated
+    SOURCES test_estimator_generated.cpp
+    DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval)
+endif()

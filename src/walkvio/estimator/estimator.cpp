@@ -366,6 +366,9 @@ bool Estimator::optimize(FrameResult& result) {
   for (int i = 0; i <= newest_; ++i) {
     problem.AddParameterBlock(window_.pose[static_cast<std::size_t>(i)].data(), 7, manifold);
     problem.AddParameterBlock(window_.speed_bias[static_cast<std::size_t>(i)].data(), 9);
+    if (!options_.use_imu) {
+      problem.SetParameterBlockConstant(window_.speed_bias[static_cast<std::size_t>(i)].data());
+    }
   }
   for (auto& ext : window_.T_body_cam) {
     problem.AddParameterBlock(ext.data(), 7, manifold);
@@ -376,11 +379,11 @@ bool Estimator::optimize(FrameResult& result) {
 
   if (prior_) {
     problem.AddResidualBlock(new MarginalizationFactor(prior_), nullptr, prior_blocks_);
-  } else {
+  } else if (options_.use_imu) {
     // First window: anchor the biases of its oldest frame (marginalized into the prior later).
     problem.AddResidualBlock(makeBiasPrior().release(), nullptr, window_.speed_bias[0].data());
   }
-  for (int i = 1; i <= newest_; ++i) {
+  for (int i = 1; i <= newest_ && options_.use_imu; ++i) {
     const auto& pre = *window_.preintegration[static_cast<std::size_t>(i)];
     if (pre.deltaTimeS() > kMaxPreintegrationS) continue;
     problem.AddResidualBlock(new ImuFactor(pre, g_world), nullptr,
@@ -589,12 +592,12 @@ void Estimator::marginalizeOldest() {
     for (double* b : prior_blocks_) drop.push_back(b == pose0 || b == sb0);
     marginalizer.addTerm(
         {std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_, drop});
-  } else {
+  } else if (options_.use_imu) {
     marginalizer.addTerm(
         {std::shared_ptr<const ceres::CostFunction>(makeBiasPrior()), nullptr, {sb0}, {true}});
   }
   const auto& pre1 = window_.preintegration[1];
-  if (pre1 && pre1->deltaTimeS() <= kMaxPreintegrationS) {
+  if (options_.use_imu && pre1 && pre1->deltaTimeS() <= kMaxPreintegrationS) {
     marginalizer.addTerm({std::make_shared<ImuFactor>(*pre1, g_world),
                           nullptr,
                           {pose0, sb0, window_.pose[1].data(), window_.speed_bias[1].data()},

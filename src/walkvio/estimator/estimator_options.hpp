@@ -39,6 +39,7 @@ struct EstimatorOptions {
   Se3 T_body_cam0;                   ///< VINS body_T_cam0
   Se3 T_body_cam1;                   ///< VINS body_T_cam1
   double focal_length_px = 385.75;   ///< for the reprojection weight
+  bool use_imu = true;               ///< false: stereo-only (IMU factors off; VINS use_imu)
   bool estimate_extrinsics = false;  ///< VINS estimate_extrinsic
   bool estimate_td = false;          ///< VINS estimate_td
   double td_s = 0.0;                 ///< camera stamp + td = IMU time (VINS td)

@@ -73,6 +73,7 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   Section est = top.section("estimator");
   est.read("window_size", o.window_size);
   est.read("gravity_m_s2", o.gravity_m_s2);
+  est.read("use_imu", o.use_imu);
   est.read("estimate_extrinsics", o.estimate_extrinsics);
   est.read("estimate_td", o.estimate_td);
   est.read("td_s", o.td_s);

@@ -6,7 +6,7 @@
 //  - VINS-Fusion's (OpenCV FileStorage, "%YAML:1.0" first line), so its users can start from
 //  theirs:
 //    max_cnt, min_dist, F_threshold, flow_back, equalize, max_solver_time, max_num_iterations,
-//    keyframe_parallax, acc_n, gyr_n, acc_w, gyr_w, g_norm, estimate_extrinsic, estimate_td, td,
+//    keyframe_parallax, acc_n, gyr_n, acc_w, gyr_w, g_norm, use_imu, estimate_extrinsic, estimate_td, td,
 //    body_T_cam0, body_T_cam1; its ROS, output and calibration-file keys are accepted and ignored.
 // Only the keys present change the options passed in. Unknown or ill-typed keys throw
 // walkvio::ConfigError naming the file and the (dotted) key.
