@@ -1,7 +1,6 @@
 // The estimator end to end on synthetic feature tracks and closed-form IMU data: it initializes,
-// tracks with an accuracy bound, and survives bad input (a NaN sample, an out-of-order sample, a
-// missing image). Not yet survived: a 0.3 s IMU gap (the window becomes unstable after it; see the
-// issue note).
+// tracks with an accuracy bound, and survives bad input: a NaN sample, an out-of-order sample, a
+// 0.3 s IMU gap and a missing image.
 #include <gtest/gtest.h>
 
 #include "synthetic_features.hpp"
@@ -48,8 +47,9 @@ RunResult run(double seconds, bool bad_input, testing::Scenario scenario = {},
   for (TimeNs t = 0; t <= end; t += 5 * kMs) {
     ImuSample sample = scenario.imu(t);
     if (bad_input && t == 6000 * kMs) sample.accel_m_s2.x() = std::nan("");
-    if (bad_input && t == 7000 * kMs) sample.t_ns -= 20 * kMs;  // out of order
-    estimator.addImu(sample);
+    if (bad_input && t == 7000 * kMs) sample.t_ns -= 20 * kMs;          // out of order
+    const bool in_gap = bad_input && t > 8000 * kMs && t < 8300 * kMs;  // 0.3 s without IMU
+    if (!in_gap) estimator.addImu(sample);
     if (t >= next_frame) {
       vision::FrameFeatures frame = tracker.frame(scenario, next_frame);
       if (bad_input && next_frame == 10000 * kMs) frame.status = vision::FrameStatus::kEmptyImage;
@@ -75,13 +75,14 @@ TEST(EstimatorSynthetic, InitializesQuicklyAndTracksToCentimetres) {
   EXPECT_LT(e.ate_rot_deg.rmse, 0.5);
 }
 
-TEST(EstimatorSynthetic, SurvivesANanSampleAnOutOfOrderSampleAndAMissingImage) {
+TEST(EstimatorSynthetic, SurvivesNanAndOutOfOrderSamplesAnImuGapAndAMissingImage) {
   const RunResult r = run(15.0, true);
   ASSERT_GT(r.estimate.size(), 200U);
   const eval::EvalResult e = eval::evaluate(r.truth, r.estimate);
   std::cout << "synthetic with bad input: ATE rmse " << e.ate_trans_m.rmse << " m, resets "
             << r.resets << "\n";
-  EXPECT_LT(e.ate_trans_m.rmse, 0.10);
+  EXPECT_EQ(r.resets, 0);
+  EXPECT_LT(e.ate_trans_m.rmse, 0.02);  // measured 0.005 m, as without the bad input
 }
 
 }  // namespace

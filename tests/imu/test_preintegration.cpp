@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
 
@@ -207,6 +208,24 @@ TEST(Preintegration, AGapInTheSamplesInflatesTheCovariance) {
   EXPECT_LT(sigma_v_regular, 0.01);
   EXPECT_GT(sigma_v_gapped, 0.3);
   EXPECT_GT(std::sqrt(gapped.covariance()(kR, kR)), 0.05);
+}
+
+}  // namespace
+}  // namespace walkvio::imu
+
+namespace walkvio::imu {
+namespace {
+
+TEST(Preintegration, ASingleIntervalHasAnInvertibleCovariance) {
+  // One interval (e.g. two samples around a gap): the position/velocity block must not be
+  // singular, else its information matrix explodes.
+  const testing::Scenario s;
+  Preintegration pre(s.imu(0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), ImuNoise{});
+  ASSERT_EQ(pre.integrate(s.imu(50 * kMs), 0.3), IntegrateStatus::kOk);
+  const Eigen::SelfAdjointEigenSolver<Matrix15d> es(pre.covariance());
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
+  const Eigen::Matrix<double, 9, 9> P9 = pre.covariance().topLeftCorner<9, 9>();
+  EXPECT_LT((P9 * P9.inverse() - Eigen::Matrix<double, 9, 9>::Identity()).norm(), 1e-6);
 }
 
 }  // namespace

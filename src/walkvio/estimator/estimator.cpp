@@ -402,9 +402,15 @@ bool Estimator::optimize(FrameResult& result) {
   double* ext0 = window_.T_body_cam[0].data();
   double* ext1 = window_.T_body_cam[1].data();
   double* td = window_.td.data();
+  std::vector<std::uint64_t> behind_camera;
   for (const auto& [id, track] : features_.features()) {
     if (static_cast<int>(track.observations.size()) < options_.min_observations ||
         track.depth_m <= 0.0) {
+      continue;
+    }
+    // One factor that cannot be evaluated at the start would abort the whole solve.
+    if (!projectsInAllViews(track)) {
+      behind_camera.push_back(id);
       continue;
     }
     inverse_depth_.push_back({{1.0 / track.depth_m}});
@@ -435,6 +441,7 @@ bool Estimator::optimize(FrameResult& result) {
       }
     }
   }
+  for (const std::uint64_t id : behind_camera) features_.features().at(id).failed = true;
   result.num_window_features = static_cast<int>(inverse_depth_.size());
 
   ceres::Solver::Options solver_options;
@@ -486,6 +493,27 @@ void Estimator::holdGauge(const NavState& oldest_before) {
     s.v_world_body = R_diff * s.v_world_body;
     window_.setNav(i, s);
   }
+}
+
+bool Estimator::projectsInAllViews(const FeatureTrack& track) const {
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  const Se3 T_b_c0 = window_.T_body_cam_of(0), T_b_c1 = window_.T_body_cam_of(1);
+  const int a = track.anchor_frame;
+  const FeatureFrameObservation& anchor = track.observations.front();
+  Eigen::Vector2d r;
+  for (std::size_t k = 0; k < track.observations.size(); ++k) {
+    const FeatureFrameObservation& obs = track.observations[k];
+    const int j = a + static_cast<int>(k);
+    for (const bool right : {false, true}) {
+      if ((right && !obs.stereo) || (!right && k == 0)) continue;
+      if (!reprojectionResidual(makePair(anchor, obs, right, I), window_.T_world_body(a),
+                                window_.T_world_body(j), T_b_c0, right ? T_b_c1 : T_b_c0,
+                                1.0 / track.depth_m, window_.td[0], &r)) {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 void Estimator::rejectOutliers() {
@@ -726,7 +754,9 @@ void Estimator::slideSecondNewest() {
   const auto& last = window_.preintegration[n];
   if (merged && last) {
     const auto& samples = last->samples();
-    for (std::size_t k = 1; k < samples.size(); ++k) merged->integrate(samples[k]);
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+      merged->integrate(samples[k], last->pieceGaps()[k - 1]);
+    }
   }
   window_.t_ns[s] = window_.t_ns[n];
   window_.pose[s] = window_.pose[n];

@@ -92,6 +92,8 @@ class Estimator {
   std::optional<std::string> detectFailure(const EstimatorState& previous);
   void resetWindow(const std::string& reason);
   void rejectOutliers();
+  /// Every observation of the track projects in front of its camera at the current states.
+  bool projectsInAllViews(const FeatureTrack& track) const;
   void holdGauge(const NavState& oldest_before);
   CameraPoses cameraPoses() const;
   EstimatorState stateOf(int slot) const;

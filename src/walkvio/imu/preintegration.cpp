@@ -109,6 +109,10 @@ void Preintegration::propagate(const ImuSample& from, const ImuSample& to, doubl
 
   jacobian_ = F * jacobian_;
   covariance_ = F * covariance_ * F.transpose() + G * q_diag.asDiagonal() * G.transpose();
+  // The midpoint rule's G leaves position and velocity noise fully correlated within one
+  // interval (variance dt^3/4 vs the exact dt^3/3 of integrated white noise): add the missing
+  // dt^3/12 so that a preintegration of a single interval (e.g. across a gap) stays invertible.
+  covariance_.block<3, 3>(kP, kP) += (sa2 * dt * dt * dt * dt / 12.0) * Eigen::Matrix3d::Identity();
   covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
 
   delta_p_ += delta_v_ * dt + half_dt2 * acc;

@@ -59,6 +59,8 @@ class Preintegration {
   const Eigen::Vector3d& linearizationAccelBias() const { return accel_bias_; }
   const Eigen::Vector3d& linearizationGyroBias() const { return gyro_bias_; }
   const std::vector<ImuSample>& samples() const { return samples_; }
+  /// gap_s given for each integrated piece (samples()[k] ends piece k - 1).
+  const std::vector<double>& pieceGaps() const { return gaps_s_; }
   const ImuNoise& noise() const { return noise_; }
 
   /// First-order bias-corrected deltas.
