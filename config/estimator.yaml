@@ -9,7 +9,6 @@ estimator:
   estimate_td: false              # camera-IMU time offset as a free parameter (VINS estimate_td)
   td_s: 0.0                       # camera stamp + td = IMU time [s]
   min_observations: 4             # frames a feature needs to enter the optimization
-  init_depth_m: 5.0               # depth of features that cannot be triangulated [m]
   outlier_reprojection_px: 3.0    # features with a larger mean reprojection error are removed
   max_depth_m: 60.0               # farther triangulated points are not used [m]
   initial_accel_bias_sigma: 0.1   # prior on the first window's accelerometer bias [m/s^2]

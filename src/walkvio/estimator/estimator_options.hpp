@@ -44,7 +44,6 @@ struct EstimatorOptions {
   bool estimate_td = false;          ///< VINS estimate_td
   double td_s = 0.0;                 ///< camera stamp + td = IMU time (VINS td)
   int min_observations = 4;          ///< frames a feature needs to enter the optimization
-  double init_depth_m = 5.0;         ///< depth of features that cannot be triangulated
   double outlier_reprojection_px = 3.0;   ///< features with a larger mean error are removed
   double max_depth_m = 60.0;              ///< triangulated points farther away are not used
   double initial_accel_bias_sigma = 0.1;  ///< [m/s^2] prior on b_a of the first window

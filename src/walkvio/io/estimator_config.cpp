@@ -78,7 +78,6 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   est.read("estimate_td", o.estimate_td);
   est.read("td_s", o.td_s);
   est.read("min_observations", o.min_observations);
-  est.read("init_depth_m", o.init_depth_m);
   est.read("outlier_reprojection_px", o.outlier_reprojection_px);
   est.read("max_depth_m", o.max_depth_m);
   est.read("initial_accel_bias_sigma", o.initial_accel_bias_sigma);
