@@ -1,6 +1,7 @@
 // End to end on a generated walk (issue 6): the simulator's stereo images and IMU, streamed in
 // memory through the front end into the estimator, give centimetre accuracy; the same bound
-// catches a broken estimator (the IMU factors switched off).
+// catches a broken estimator (the IMU factors switched off); bad input mid-sequence (a NaN sample,
+// a 0.3 s IMU gap, a missing image) is reported and survived.
 #include <gtest/gtest.h>
 
 #include "walkvio/estimator/vio_pipeline.hpp"
@@ -18,7 +19,7 @@ struct GeneratedRun {
   TimeNs first_state_after_start_ns = -1;
 };
 
-GeneratedRun runGenerated(bool use_imu) {
+GeneratedRun runGenerated(bool use_imu, bool bad_input = false) {
   const std::string src = WALKVIO_SOURCE_DIR;
   sim::GeneratorConfig config;
   config.seed = 3;  // not a benchmark seed
@@ -56,9 +57,16 @@ GeneratedRun runGenerated(bool use_imu) {
   });
   sim::SimStream stream = gen.stream();
   while (auto m = stream.next()) {
-    if (const auto* imu = std::get_if<ImuSample>(&*m)) pipeline.addImu(*imu);
+    const TimeNs t = sim::stampOf(*m) - t0;
+    if (const auto* imu = std::get_if<ImuSample>(&*m)) {
+      ImuSample sample = *imu;
+      if (bad_input && t == 5'000'000'000) sample.gyro_rad_s.y() = std::nan("");
+      const bool in_gap = bad_input && t > 6'000'000'000 && t < 6'300'000'000;  // 0.3 s
+      if (!in_gap) pipeline.addImu(sample);
+    }
     if (const auto* frame = std::get_if<sim::StereoFrame>(&*m)) {
-      pipeline.addStereo(frame->t_ns, frame->left, frame->right);
+      const bool missing = bad_input && t == 7'000'000'000;  // a lost image
+      pipeline.addStereo(frame->t_ns, missing ? cv::Mat() : frame->left, frame->right);
     }
   }
   pipeline.flush();
@@ -80,6 +88,15 @@ TEST(EstimatorOnGeneratedWalk, TracksACircleToCentimetresAndCatchesABrokenEstima
   const eval::EvalResult b = eval::evaluate(broken.truth, broken.estimate);
   std::cout << "without IMU factors: ATE rmse " << b.ate_trans_m.rmse << " m\n";
   EXPECT_GT(b.ate_trans_m.rmse, kBound);
+}
+
+TEST(EstimatorOnGeneratedWalk, SurvivesANanSampleAnImuGapAndAMissingImage) {
+  const GeneratedRun run = runGenerated(true, true);
+  ASSERT_GT(run.estimate.size(), 150U);
+  EXPECT_EQ(run.resets, 0);
+  const eval::EvalResult e = eval::evaluate(run.truth, run.estimate);
+  std::cout << "vio with bad input: ATE rmse " << e.ate_trans_m.rmse << " m\n";
+  EXPECT_LT(e.ate_trans_m.rmse, 0.008);  // the clean run's bound
 }
 
 }  // namespace

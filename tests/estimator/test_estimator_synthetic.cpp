@@ -24,7 +24,7 @@ struct RunResult {
 // (docs/frontend.md). The solver gets a generous time budget so the iteration count, not the
 // machine's load, decides the result (the test must be deterministic).
 RunResult run(double seconds, bool bad_input, testing::Scenario scenario = {},
-              double pixel_sigma = 0.1) {
+              double pixel_sigma = 0.1, bool blind_second = false) {
   EstimatorOptions options;
   options.solver.max_solver_time_s = 10.0;
   testing::SyntheticStereo rig(7);
@@ -52,6 +52,9 @@ RunResult run(double seconds, bool bad_input, testing::Scenario scenario = {},
     if (!in_gap) estimator.addImu(sample);
     if (t >= next_frame) {
       vision::FrameFeatures frame = tracker.frame(scenario, next_frame);
+      // A blind second (lens covered): frames arrive but without features.
+      if (blind_second && next_frame > 8000 * kMs && next_frame <= 9000 * kMs)
+        frame.features.clear();
       if (bad_input && next_frame == 10000 * kMs) frame.status = vision::FrameStatus::kEmptyImage;
       estimator.addFrame(frame);
       next_frame += 50 * kMs;
@@ -83,6 +86,22 @@ TEST(EstimatorSynthetic, SurvivesNanAndOutOfOrderSamplesAnImuGapAndAMissingImage
             << r.resets << "\n";
   EXPECT_EQ(r.resets, 0);
   EXPECT_LT(e.ate_trans_m.rmse, 0.02);  // measured 0.005 m, as without the bad input
+}
+
+TEST(EstimatorSynthetic, DetectsLostVisionResetsAndReinitializes) {
+  const RunResult r = run(15.0, false, {}, 0.1, true);
+  EXPECT_GE(r.resets, 1);  // "vision lost" after lost_frames frames without features
+  // Poses continue after the reset: frames from 9 s on are estimated again.
+  ASSERT_FALSE(r.estimate.empty());
+  EXPECT_GT(r.estimate.back().t_ns, 14000 * kMs);
+  int after = 0;
+  for (const auto& p : r.estimate) after += p.t_ns > 9500 * kMs ? 1 : 0;
+  EXPECT_GT(after, 90);  // of 110 frames in 9.5..15 s
+  // Re-initialized from the last good pose, so the trajectory stays consistent.
+  const eval::EvalResult e = eval::evaluate(r.truth, r.estimate);
+  std::cout << "with a blind second: ATE rmse " << e.ate_trans_m.rmse << " m, resets " << r.resets
+            << "\n";
+  EXPECT_LT(e.ate_trans_m.rmse, 0.2);
 }
 
 }  // namespace
