@@ -63,14 +63,8 @@ StereoFrames renderFrames() {
 
 walkvio::vision::CameraModel simCamera() {
   const walkvio::sim::PinholeCamera sim;
-  walkvio::vision::CameraIntrinsics k;
-  k.width = sim.width;
-  k.height = sim.height;
-  k.fx = sim.fx;
-  k.fy = sim.fy;
-  k.cx = sim.cx;
-  k.cy = sim.cy;
-  return walkvio::vision::CameraModel(k);
+  return walkvio::vision::CameraModel(
+      walkvio::vision::pinholeIntrinsics(sim.width, sim.height, sim.fx, sim.fy, sim.cx, sim.cy));
 }
 
 /// CPU time of the calling thread [ms]: with one OpenCV thread, the front end's own compute time

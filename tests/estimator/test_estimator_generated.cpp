@@ -34,16 +34,10 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false) {
   options.T_body_cam0 = gen.cameraRig().T_body_cam(0);
   options.T_body_cam1 = gen.cameraRig().T_body_cam(1);
   options.solver.max_solver_time_s = 10.0;  // iteration-bound, so the result is deterministic
-  vision::CameraIntrinsics intrinsics;
   const sim::PinholeCamera pinhole;
-  intrinsics.width = pinhole.width;
-  intrinsics.height = pinhole.height;
-  intrinsics.fx = pinhole.fx;
-  intrinsics.fy = pinhole.fy;
-  intrinsics.cx = pinhole.cx;
-  intrinsics.cy = pinhole.cy;
   options.focal_length_px = pinhole.fx;
-  const vision::CameraModel camera(intrinsics);
+  const vision::CameraModel camera(vision::pinholeIntrinsics(
+      pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
   VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
 
   GeneratedRun run;

@@ -495,56 +495,52 @@ void Estimator::holdGauge(const NavState& oldest_before) {
   }
 }
 
-bool Estimator::projectsInAllViews(const FeatureTrack& track) const {
+std::vector<std::optional<double>> Estimator::reprojectionErrorsPx(
+    const FeatureTrack& track) const {
+  // Every observation but the anchor's left one, at the current states; nullopt: behind the camera.
   const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
   const Se3 T_b_c0 = window_.T_body_cam_of(0), T_b_c1 = window_.T_body_cam_of(1);
   const int a = track.anchor_frame;
   const FeatureFrameObservation& anchor = track.observations.front();
+  std::vector<std::optional<double>> errors;
   Eigen::Vector2d r;
   for (std::size_t k = 0; k < track.observations.size(); ++k) {
     const FeatureFrameObservation& obs = track.observations[k];
     const int j = a + static_cast<int>(k);
     for (const bool right : {false, true}) {
       if ((right && !obs.stereo) || (!right && k == 0)) continue;
-      if (!reprojectionResidual(makePair(anchor, obs, right, I), window_.T_world_body(a),
-                                window_.T_world_body(j), T_b_c0, right ? T_b_c1 : T_b_c0,
-                                1.0 / track.depth_m, window_.td[0], &r)) {
-        return false;
+      if (reprojectionResidual(makePair(anchor, obs, right, I), window_.T_world_body(a),
+                               window_.T_world_body(j), T_b_c0, right ? T_b_c1 : T_b_c0,
+                               1.0 / track.depth_m, window_.td[0], &r)) {
+        errors.emplace_back(r.norm() * options_.focal_length_px);
+      } else {
+        errors.emplace_back(std::nullopt);
       }
     }
+  }
+  return errors;
+}
+
+bool Estimator::projectsInAllViews(const FeatureTrack& track) const {
+  for (const auto& e : reprojectionErrorsPx(track)) {
+    if (!e) return false;
   }
   return true;
 }
 
 void Estimator::rejectOutliers() {
-  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
-  const Se3 T_b_c0 = window_.T_body_cam_of(0), T_b_c1 = window_.T_body_cam_of(1);
   for (auto& [id, track] : features_.features()) {
     if (track.failed || track.depth_m <= 0.0 ||
         static_cast<int>(track.observations.size()) < options_.min_observations) {
       continue;
     }
-    const int a = track.anchor_frame;
-    const FeatureFrameObservation& anchor = track.observations.front();
+    const auto errors = reprojectionErrorsPx(track);
     double error_sum = 0.0;
-    int count = 0;
-    for (std::size_t k = 0; k < track.observations.size(); ++k) {
-      const FeatureFrameObservation& obs = track.observations[k];
-      const int j = a + static_cast<int>(k);
-      Eigen::Vector2d r;
-      for (const bool right : {false, true}) {
-        if ((right && !obs.stereo) || (!right && k == 0)) continue;
-        if (reprojectionResidual(makePair(anchor, obs, right, I), window_.T_world_body(a),
-                                 window_.T_world_body(j), T_b_c0, right ? T_b_c1 : T_b_c0,
-                                 1.0 / track.depth_m, window_.td[0], &r)) {
-          error_sum += r.norm() * options_.focal_length_px;
-        } else {
-          error_sum += 1e3;  // behind the camera
-        }
-        ++count;
-      }
+    for (const auto& e : errors) error_sum += e ? *e : 1e3;  // 1e3 px: behind the camera
+    if (!errors.empty() &&
+        error_sum / static_cast<double>(errors.size()) > options_.outlier_reprojection_px) {
+      track.failed = true;
     }
-    if (count > 0 && error_sum / count > options_.outlier_reprojection_px) track.failed = true;
   }
 }
 

@@ -92,6 +92,8 @@ class Estimator {
   std::optional<std::string> detectFailure(const EstimatorState& previous);
   void resetWindow(const std::string& reason);
   void rejectOutliers();
+  /// Reprojection error [px] of each observation (anchor left excluded); nullopt: behind camera.
+  std::vector<std::optional<double>> reprojectionErrorsPx(const FeatureTrack& track) const;
   /// Every observation of the track projects in front of its camera at the current states.
   bool projectsInAllViews(const FeatureTrack& track) const;
   void holdGauge(const NavState& oldest_before);

@@ -37,6 +37,19 @@ struct CameraIntrinsics {
   std::array<double, 4> distortion{0.0, 0.0, 0.0, 0.0};  ///< k1 k2 p1 p2, or k1..k4 (equidistant)
 };
 
+/// An undistorted pinhole camera (e.g. the simulator's).
+inline CameraIntrinsics pinholeIntrinsics(int width, int height, double fx, double fy, double cx,
+                                          double cy) {
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fx = fx;
+  k.fy = fy;
+  k.cx = cx;
+  k.cy = cy;
+  return k;
+}
+
 /// One camera as read from a calibration file.
 struct CameraCalibration {
   std::string name;  ///< e.g. "cam0"
