@@ -41,11 +41,6 @@ struct SimOptions {
   int png_compression = 1;
 };
 
-fs::path dataDir() {
-  if (const char* env = std::getenv("WALKVIO_DATA_DIR")) return env;
-  return WALKVIO_DATA_DIR_DEFAULT;
-}
-
 /// A name ("small") maps to <data>/<folder>/<prefix><name>.yaml; anything that looks like a
 /// file (ends in .yaml/.yml or exists) is taken as a path.
 fs::path resolve(const std::string& value, const fs::path& folder, const std::string& prefix) {

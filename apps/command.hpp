@@ -3,6 +3,8 @@
 // root CLI11 app through one add<Name>Command function.
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 
 namespace walkvio::apps {
@@ -13,6 +15,13 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
 };
+
+/// The folder holding config/ and models/: $WALKVIO_DATA_DIR if set, else the source tree this
+/// binary was built from.
+inline std::filesystem::path dataDir() {
+  if (const char* env = std::getenv("WALKVIO_DATA_DIR")) return env;
+  return WALKVIO_DATA_DIR_DEFAULT;
+}
 
 Command addEvalCommand(CLI::App& root);
 Command addSimCommand(CLI::App& root);

@@ -44,10 +44,19 @@ struct FrameResult {
   EstimatorStatus status = EstimatorStatus::kInitializing;
   bool keyframe = false;
   std::optional<EstimatorState> state;  ///< body state at the frame (once initialized)
+  double build_ms = 0.0;             ///< factor construction before the solve
   double solver_ms = 0.0;
+  double marginalization_ms = 0.0;
   int solver_iterations = 0;
   int num_features = 0;         ///< features of this frame
   int num_window_features = 0;  ///< features in the optimization
+  int leg_factors = 0;          ///< leg factors in the optimization
+  int leg_factors_gated = 0;    ///< leg factors dropped by the chi-square gate (slip)
+  double leg_cost = 0.0;        ///< leg factors' share of the final cost (after the robust loss)
+  /// Walking-motion weight of this window (walk-vio; identity otherwise) and its eigenvalues
+  /// Lambda / lambda_ref after clamping (body axes, see adaptive_weight.hpp).
+  Eigen::Matrix3d gamma = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d gamma_eigenvalues = Eigen::Vector3d::Ones();
   std::string message;          ///< reason of a reset, etc.
 };
 
