@@ -26,5 +26,6 @@ inline std::filesystem::path dataDir() {
 Command addEvalCommand(CLI::App& root);
 Command addSimCommand(CLI::App& root);
 Command addRunCommand(CLI::App& root);
+Command addBenchCommand(CLI::App& root);
 
 }  // namespace walkvio::apps

@@ -54,3 +54,31 @@ tracker:
   equalize: false                 # CLAHE (VINS equalize)
   stereo_track: true
   stereo_max_vertical_px: 2.0
+legs:                             # leg factors (vio-leg, walk-vio, leg-inertial; the mode switches them on)
+  weight: 1.0                     # fixed factor on the leg residual in vio-leg: r* = weight r_L
+  foot_sigma_m: 0.003             # foot point uncertainty per end (contact geometry) [m]
+  slip_sigma_m_s: 0.02            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
+  loss: cauchy                    # robust loss on the whitened leg residual: none, huber, cauchy
+  loss_scale: 1.0
+  gate: true                      # chi-square gate against slip (drops the foot's interval)
+  gate_chi2: 11.34                # 3 dof, p = 0.99
+  max_sample_gap_s: 0.05          # joint/contact samples farther apart give no factor [s]
+  wait_for_data_s: 0.2            # a frame waits this long (IMU time) for late joint data [s]
+  frame_rate_hz: 20.0             # leg-inertial: window frames per second
+  adaptive:                       # walk-vio's weight Gamma (design 2.4)
+    gamma_form: paper             # paper: Gamma = P Lambda^1/2; principal: Lambda^1/2 P^T
+    lambda_ref_px2: 20.0          # Lambda / lambda_ref = 1 gives weight 1 [px^2]
+    gamma_min: 0.5                # clamp of sqrt(Lambda / lambda_ref)
+    gamma_max: 4.0
+    min_frames: 3                 # fewer window frames with motion: Gamma = I
+  contact:                        # where contacts come from
+    source: flags                 # flags (contacts.csv; forces if absent), force, probability
+    force_on_N: 12.0              # |f| above: contact starts (hysteresis) [N]
+    force_off_N: 6.0              # |f| below: contact ends [N]
+    min_hold_s: 0.0               # a change must persist this long (debounce) [s]
+    force_mid_N: 9.0              # probability: sigmoid((|f| - mid) / scale) [N]
+    force_scale_N: 3.0            # [N]
+    probability_threshold: 0.5
+    probability_band: 0.4         # probability hysteresis: on at threshold + band/2, off below - band/2
+    kinematic_weight: 2.0         # log-odds weight of the stance-velocity agreement term
+    kinematic_sigma_m_s: 0.15     # [m/s] spread of that agreement

@@ -4,6 +4,9 @@ walkvio_add_test(test_estimator
     test_imu_factor.cpp
     test_reprojection_factor.cpp
     test_marginalization.cpp
+    test_leg_factor.cpp
+    test_adaptive_weight.cpp
+    test_triangulation.cpp
   DEPS walkvio::estimator)
 target_include_directories(test_estimator PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
 
@@ -17,5 +20,11 @@ endif()
 if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
   walkvio_add_test(test_estimator_generated
     SOURCES test_estimator_generated.cpp
+    DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval)
+endif()
+
+if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
+  walkvio_add_test(test_estimator_legs_generated
+    SOURCES test_estimator_legs_generated.cpp
     DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval)
 endif()

@@ -1,3 +1,3 @@
 walkvio_add_test(test_io
-  SOURCES test_trajectory_io.cpp test_estimator_config.cpp
+  SOURCES test_trajectory_io.cpp test_estimator_config.cpp test_leg_data.cpp
   DEPS walkvio::io)

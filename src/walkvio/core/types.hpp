@@ -44,6 +44,7 @@ struct ContactState {
 struct FootForces {
   TimeNs t_ns = 0;
   std::array<Eigen::Vector3d, kNumLegs> force_body_N{};
+  bool magnitude_only = false;  ///< only |f| known (stored in force_body_N[l].z())
 };
 
 /// A stamped body pose in the world frame.

@@ -6,10 +6,13 @@ walkvio_add_library(estimator
     factors/imu_factor.cpp
     factors/reprojection_factor.cpp
     factors/marginalization.cpp
+    factors/leg_factor.cpp
+    adaptive_weight.cpp
     jacobian_check.cpp
     feature_manager.cpp
     initialization.cpp
     estimator.cpp
+    estimator_legs.cpp
     vio_pipeline.cpp
-  PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision Ceres::ceres
+  PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision walkvio::legs Ceres::ceres
   PRIVATE_DEPS ${OpenCV_LIBS})

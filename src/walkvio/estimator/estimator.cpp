@@ -44,12 +44,29 @@ FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
   return pair;
 }
 
+std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double scale) {
+  switch (loss) {
+    case RobustLoss::kHuber:
+      return std::make_unique<ceres::HuberLoss>(scale);
+    case RobustLoss::kCauchy:
+      return std::make_unique<ceres::CauchyLoss>(scale);
+    case RobustLoss::kNone:
+      break;
+  }
+  return nullptr;
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 Estimator::Estimator(const EstimatorOptions& options)
     : options_(options),
       window_(options.window_size),
-      reprojection_loss_(std::make_unique<ceres::HuberLoss>(options.solver.reprojection_huber_px)) {
+      reprojection_loss_(std::make_unique<ceres::HuberLoss>(options.solver.reprojection_huber_px)),
+      leg_loss_(makeLoss(options.legs.loss, options.legs.loss_scale)) {
   poseToParameters(options_.T_body_cam0, window_.T_body_cam[0].data());
   poseToParameters(options_.T_body_cam1, window_.T_body_cam[1].data());
   window_.td[0] = options_.td_s;
@@ -116,7 +133,7 @@ void Estimator::reportDropped(const vision::FrameFeatures& frame, const std::str
 void Estimator::processQueuedFrames() {
   while (!frame_queue_.empty() && !imu_.empty()) {
     const TimeNs t_img = frame_queue_.front().t_ns + secondsToNs(window_.td[0]);
-    if (imu_.back().t_ns < t_img) return;
+    if (imu_.back().t_ns < t_img || waitingForLegData(t_img)) return;
     const vision::FrameFeatures frame = std::move(frame_queue_.front());
     frame_queue_.pop_front();
     if (newest_ >= 0 && t_img <= window_.t_ns[static_cast<std::size_t>(newest_)]) {
@@ -289,11 +306,31 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   } else {
     ++newest_;
   }
-  const bool keyframe = features_.addFrame(
-      newest_, frame, window_.td[0], options_.focal_length_px, options_.keyframe.min_parallax_px,
-      options_.keyframe.min_tracked, options_.keyframe.min_long_tracks);
+  const std::size_t slot = static_cast<std::size_t>(newest_);
+  window_.feet[slot] = footFrameAt(
+      t_img, newest_ > 0 ? std::optional<TimeNs>(window_.t_ns[slot - 1]) : std::nullopt);
+  window_.mean_pixel_motion[slot] = frame.mean_pixel_motion;
+  pruneLegData();
+  const bool keyframe = !options_.use_vision ||
+                        features_.addFrame(newest_, frame, window_.td[0], options_.focal_length_px,
+                                           options_.keyframe.min_parallax_px,
+                                           options_.keyframe.min_tracked,
+                                           options_.keyframe.min_long_tracks);
   result.keyframe = keyframe;
   const int W = options_.window_size;
+
+  if (!initialized_ && !options_.use_vision) {
+    // IMU and legs only: the first frame is gravity-aligned (initializeFirstFrame), at rest or
+    // not; the leg factors make the velocity observable from the next frame on.
+    initialized_ = true;
+    restart_from_.reset();
+    bias_prior_accel_ = window_.nav(0).accel_bias;
+    bias_prior_gyro_ = window_.nav(0).gyro_bias;
+    result.status = EstimatorStatus::kTracking;
+    result.state = stateOf(newest_);
+    updatePropagation();
+    return result;
+  }
 
   if (!initialized_) {
     result.status = EstimatorStatus::kInitializing;
@@ -302,6 +339,8 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
       log::debug("PnP failed at {} ns: restarting initialization", t_img);
       const NavState keep = window_.nav(newest_);
       features_.clear();
+      window_.feet[0] = window_.feet[static_cast<std::size_t>(newest_)];
+      window_.mean_pixel_motion[0] = window_.mean_pixel_motion[static_cast<std::size_t>(newest_)];
       newest_ = 0;
       window_.setNav(0, keep);
       window_.t_ns[0] = t_img;
@@ -320,7 +359,9 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
       }
       result.status = EstimatorStatus::kTracking;
       result.state = stateOf(newest_);
+      const auto marg_start = std::chrono::steady_clock::now();
       marginalizeAndSlide(true);
+      result.marginalization_ms = msSince(marg_start);
       updatePropagation();
     }
     return result;
@@ -341,13 +382,16 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   }
   rejectOutliers();
   result.state = stateOf(newest_);
+  const auto marg_start = std::chrono::steady_clock::now();
   marginalizeAndSlide(keyframe);
+  result.marginalization_ms = msSince(marg_start);
   features_.removeFailures();
   updatePropagation();
   return result;
 }
 
 bool Estimator::optimize(FrameResult& result) {
+  const auto build_start = std::chrono::steady_clock::now();
   const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
   for (int i = 1; i <= newest_; ++i) {
     const NavState prev = window_.nav(i - 1);
@@ -444,6 +488,21 @@ bool Estimator::optimize(FrameResult& result) {
   for (const std::uint64_t id : behind_camera) features_.features().at(id).failed = true;
   result.num_window_features = static_cast<int>(inverse_depth_.size());
 
+  updateLegWeight();
+  result.gamma = leg_weight_.gamma;
+  result.gamma_eigenvalues = leg_weight_.lambda_scaled;
+  std::vector<LegTerm> leg_terms;
+  std::vector<ceres::ResidualBlockId> leg_blocks;
+  for (int j = 1; j <= newest_; ++j) {
+    for (LegTerm& term : legFactors(j)) {
+      leg_blocks.push_back(problem.AddResidualBlock(
+          new LegFactor(term.pair), leg_loss_.get(), window_.pose[static_cast<std::size_t>(j - 1)].data(),
+          window_.pose[static_cast<std::size_t>(j)].data()));
+      leg_terms.push_back(std::move(term));
+    }
+  }
+  result.build_ms = msSince(build_start);
+
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;
   solver_options.trust_region_strategy_type = ceres::DOGLEG;
@@ -454,10 +513,33 @@ bool Estimator::optimize(FrameResult& result) {
   const NavState oldest_before = window_.nav(0);
   const auto start = std::chrono::steady_clock::now();
   ceres::Solve(solver_options, &problem, &summary);
-  holdGauge(oldest_before);
-  result.solver_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.solver_iterations = static_cast<int>(summary.iterations.size());
+  // Slip gate: a foot whose residual is implausible at the solution did not stay put; its
+  // interval is marked as not in contact (for good) and the window is solved again without it.
+  bool gated = false;
+  for (std::size_t t = 0; t < leg_terms.size() && options_.legs.gate; ++t) {
+    if (legChi2(leg_terms[t]) <= options_.legs.gate_chi2) continue;
+    problem.RemoveResidualBlock(leg_blocks[t]);
+    leg_blocks[t] = nullptr;
+    window_.feet[static_cast<std::size_t>(leg_terms[t].slot_j)]
+        .contact_since_previous[static_cast<std::size_t>(leg_terms[t].leg)] = false;
+    ++result.leg_factors_gated;
+    gated = true;
+  }
+  if (gated) {
+    ceres::Solver::Summary second;
+    ceres::Solve(solver_options, &problem, &second);
+    result.solver_iterations += static_cast<int>(second.iterations.size());
+    summary = second;
+  }
+  holdGauge(oldest_before);
+  result.solver_ms = msSince(start);
+  for (const ceres::ResidualBlockId id : leg_blocks) {
+    if (id == nullptr) continue;
+    ++result.leg_factors;
+    double cost = 0.0;
+    if (problem.EvaluateResidualBlock(id, true, &cost, nullptr, nullptr)) result.leg_cost += cost;
+  }
 
   auto& tracks = features_.features();
   for (std::size_t f = 0; f < inverse_depth_.size(); ++f) {
@@ -555,7 +637,7 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
   for (const auto& [id, track] : features_.features()) {
     if (track.depth_m > 0.0 && track.endFrame() == newest_ && !track.failed) ++tracked;
   }
-  lost_frames_ = tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
+  lost_frames_ = options_.use_vision && tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
   if (!f.enabled) return std::nullopt;
   if (now.accel_bias.norm() > f.max_accel_bias) {
     return "accelerometer bias " + std::to_string(now.accel_bias.norm()) + " m/s^2 too large";
@@ -626,6 +708,11 @@ void Estimator::marginalizeOldest() {
                           nullptr,
                           {pose0, sb0, window_.pose[1].data(), window_.speed_bias[1].data()},
                           {true, true, false, false}});
+  }
+  std::shared_ptr<const ceres::LossFunction> leg_loss(leg_loss_.get(),
+                                                      [](const ceres::LossFunction*) {});
+  for (const LegTerm& term : legFactors(1)) {
+    marginalizer.addTerm({term.factor, leg_loss, {pose0, window_.pose[1].data()}, {true, false}});
   }
   const Eigen::Matrix2d sqrt_info = options_.focal_length_px /
                                     options_.solver.reprojection_sigma_px *
@@ -733,6 +820,8 @@ void Estimator::slideOldest() {
     window_.pose[a] = window_.pose[b];
     window_.speed_bias[a] = window_.speed_bias[b];
     window_.preintegration[a] = std::move(window_.preintegration[b]);
+    window_.feet[a] = window_.feet[b];
+    window_.mean_pixel_motion[a] = window_.mean_pixel_motion[b];
   }
   window_.preintegration[0].reset();
   if (initialized_) {
@@ -758,6 +847,14 @@ void Estimator::slideSecondNewest() {
   window_.pose[s] = window_.pose[n];
   window_.speed_bias[s] = window_.speed_bias[n];
   window_.preintegration[n].reset();
+  // The merged interval is in contact only where both halves were.
+  FootFrame merged_feet = window_.feet[n];
+  for (std::size_t l = 0; l < merged_feet.contact_since_previous.size(); ++l) {
+    merged_feet.contact_since_previous[l] =
+        merged_feet.contact_since_previous[l] && window_.feet[s].contact_since_previous[l];
+  }
+  window_.feet[s] = merged_feet;
+  window_.mean_pixel_motion[s] = window_.mean_pixel_motion[n];
   features_.removeSecondNewest(newest_ - 1);
   --newest_;
 }

@@ -20,9 +20,11 @@
 
 #include "walkvio/core/types.hpp"
 #include "walkvio/estimator/estimator_options.hpp"
+#include "walkvio/estimator/factors/leg_factor.hpp"
 #include "walkvio/estimator/factors/marginalization.hpp"
 #include "walkvio/estimator/feature_manager.hpp"
 #include "walkvio/estimator/window_state.hpp"
+#include "walkvio/legs/leg_kinematics.hpp"
 #include "walkvio/vision/frame_features.hpp"
 
 namespace walkvio::estimator {
@@ -72,8 +74,16 @@ class Estimator {
   /// optimized frame (IMU-rate output).
   void setImuRateCallback(std::function<void(const EstimatorState&)> callback);
 
+  /// Leg kinematics for the leg factors (options.legs.enabled); without it no leg factor is made.
+  void setLegKinematics(std::shared_ptr<const legs::LegKinematics> kinematics);
+
   void addImu(const ImuSample& sample);
   void addFrame(const vision::FrameFeatures& frame);
+  /// Joint encoder readings in the kinematics' joint order; non-finite, mis-sized or
+  /// out-of-order samples are dropped with a warning.
+  void addJoints(const JointState& joints);
+  /// Contact states (flags, or detected from forces upstream).
+  void addContact(const ContactState& contact);
   /// Processes the frames still queued that the IMU covers; drops the others with a warning.
   void flush();
 
@@ -110,6 +120,27 @@ class Estimator {
   EstimatorState stateOf(int slot) const;
   void updatePropagation();
   std::unique_ptr<ceres::CostFunction> makeBiasPrior() const;
+  /// Frames wait for joint data that the IMU has already passed (up to wait_for_data_s).
+  bool waitingForLegData(TimeNs t_img) const;
+  /// Joint positions at t (Hermite with velocities where given, else linear); nullopt if the
+  /// samples do not bracket t within max_sample_gap_s.
+  std::optional<Eigen::VectorXd> jointsAt(TimeNs t_ns) const;
+  /// The foot was in contact during the whole of [t_a, t_b] (zero-order hold of the samples).
+  bool inContactOver(int leg, TimeNs t_a, TimeNs t_b) const;
+  FootFrame footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous) const;
+  void pruneLegData();
+  struct LegTerm {
+    std::shared_ptr<ceres::CostFunction> factor;
+    LegFootPair pair;
+    Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();  ///< L, without Gamma
+    int leg = 0;
+    int slot_j = 0;
+  };
+  /// Leg factors between slots j-1 and j, weighted at the current states.
+  std::vector<LegTerm> legFactors(int j) const;
+  /// chi^2 = |L r_L|^2 of the term at the current states (the slip gate's statistic).
+  double legChi2(const LegTerm& term) const;
+  void updateLegWeight();
 
   EstimatorOptions options_;
   std::function<void(const FrameResult&)> frame_callback_;
@@ -133,6 +164,12 @@ class Estimator {
   std::vector<double*> prior_blocks_;  ///< current addresses of the prior's blocks
   std::unique_ptr<ceres::LossFunction> reprojection_loss_;
   PoseManifold pose_manifold_;
+
+  std::shared_ptr<const legs::LegKinematics> kinematics_;
+  std::deque<JointState> joints_;
+  std::deque<ContactState> contacts_;
+  std::unique_ptr<ceres::LossFunction> leg_loss_;
+  AdaptiveWeight leg_weight_;  ///< Gamma of the current window (identity unless adaptive)
 
   std::optional<EstimatorState> propagated_;  ///< IMU-rate state
   std::optional<ImuSample> last_propagated_sample_;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "walkvio/core/se3.hpp"
+#include "walkvio/estimator/adaptive_weight.hpp"
 #include "walkvio/imu/imu_noise.hpp"
 
 namespace walkvio::estimator {
@@ -32,6 +33,26 @@ struct FailureOptions {
   int lost_frames = 10;
 };
 
+enum class RobustLoss { kNone, kHuber, kCauchy };
+
+/// Leg kinematic factors (design 2.2, 2.3) and their weight (2.4).
+struct LegOptions {
+  bool enabled = false;   ///< leg factors between consecutive window frames
+  bool adaptive = false;  ///< weight by the walking-motion Gamma (walk-vio); else `weight`
+  double weight = 1.0;    ///< fixed factor on the leg residual (vio-leg): r* = weight r_L
+  AdaptiveWeightOptions adaptive_weight;
+  double encoder_noise_rad = 0.001;  ///< joint angle noise, 1 sigma
+  double foot_sigma_m = 0.003;       ///< foot point uncertainty per end (contact geometry) [m]
+  double slip_sigma_m_s = 0.02;      ///< foot drift speed in contact, 1 sigma: adds (sigma dt)^2
+  RobustLoss loss = RobustLoss::kCauchy;
+  double loss_scale = 1.0;  ///< on the whitened residual
+  bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)
+  double gate_chi2 = 11.34;                ///< p = 0.99
+  double max_sample_gap_s = 0.05;          ///< joint / contact samples farther apart: no factor
+  double wait_for_data_s = 0.2;            ///< IMU time a frame waits for late joint data
+  double frame_rate_hz = 20.0;             ///< leg-inertial: window frames per second
+};
+
 struct EstimatorOptions {
   int window_size = 10;              ///< frames in the window besides the newest (VINS WINDOW_SIZE)
   double gravity_m_s2 = 9.81;        ///< VINS g_norm
@@ -40,6 +61,7 @@ struct EstimatorOptions {
   Se3 T_body_cam1;                   ///< VINS body_T_cam1
   double focal_length_px = 385.75;   ///< for the reprojection weight
   bool use_imu = true;               ///< false: stereo-only (IMU factors off; VINS use_imu)
+  bool use_vision = true;            ///< false: IMU and legs only (leg-inertial)
   bool estimate_extrinsics = false;  ///< VINS estimate_extrinsic
   bool estimate_td = false;          ///< VINS estimate_td
   double td_s = 0.0;                 ///< camera stamp + td = IMU time (VINS td)
@@ -53,6 +75,7 @@ struct EstimatorOptions {
   SolverOptions solver;
   KeyframeOptions keyframe;
   FailureOptions failure;
+  LegOptions legs;
 };
 
 }  // namespace walkvio::estimator

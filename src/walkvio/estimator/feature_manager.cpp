@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <optional>
 
 namespace walkvio::estimator {
 
@@ -54,41 +55,51 @@ bool FeatureManager::addFrame(int frame, const vision::FrameFeatures& features, 
   return parallax_sum / parallax_count * focal_px >= min_parallax_px;
 }
 
-Eigen::Vector3d triangulateTwoView(const Se3& T_world_cam0, const Eigen::Vector3d& x0,
-                                   const Se3& T_world_cam1, const Eigen::Vector3d& x1) {
-  // Rows x * P3 - P1, y * P3 - P2 of each camera's projection P = [R^T | -R^T t] (world -> cam).
-  Eigen::Matrix4d A;
-  const auto addRows = [&A](int row, const Se3& T_world_cam, const Eigen::Vector3d& x) {
-    const Se3 T_cam_world = T_world_cam.inverse();
+std::optional<Eigen::Vector3d> triangulateViews(const std::vector<Se3>& T_world_cam,
+                                                const std::vector<Eigen::Vector3d>& x) {
+  // Rows x * P3 - P1, y * P3 - P2 of each camera's projection P = [R^T | -R^T t] (world -> cam);
+  // the point is the right singular vector of the smallest singular value.
+  const std::size_t n = std::min(T_world_cam.size(), x.size());
+  if (n < 2) return std::nullopt;
+  Eigen::MatrixXd A(2 * static_cast<Eigen::Index>(n), 4);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Se3 T_cam_world = T_world_cam[k].inverse();
     Eigen::Matrix<double, 3, 4> P;
     P.leftCols<3>() = T_cam_world.rotation();
     P.rightCols<1>() = T_cam_world.translation();
-    A.row(row) = x.x() * P.row(2) - P.row(0);
-    A.row(row + 1) = x.y() * P.row(2) - P.row(1);
-  };
-  addRows(0, T_world_cam0, x0 / x0.z());
-  addRows(2, T_world_cam1, x1 / x1.z());
-  const Eigen::JacobiSVD<Eigen::Matrix4d> svd(A, Eigen::ComputeFullV);
+    const Eigen::Vector3d xn = x[k] / x[k].z();
+    const auto row = static_cast<Eigen::Index>(2 * k);
+    A.row(row) = xn.x() * P.row(2) - P.row(0);
+    A.row(row + 1) = xn.y() * P.row(2) - P.row(1);
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
   const Eigen::Vector4d X = svd.matrixV().col(3);
-  return X.head<3>() / X(3);
+  if (!(std::abs(X(3)) > 1e-12)) return std::nullopt;
+  return Eigen::Vector3d(X.head<3>() / X(3));
 }
 
 void FeatureManager::triangulate(const CameraPoses& poses, double max_depth_m) {
+  std::vector<Se3> views;
+  std::vector<Eigen::Vector3d> x;
   for (auto& [id, track] : features_) {
     if (track.depth_m > 0.0) continue;
-    const std::size_t a = static_cast<std::size_t>(track.anchor_frame);
-    const FeatureFrameObservation& first = track.observations.front();
-    Eigen::Vector3d p_world;
-    if (first.stereo) {
-      p_world = triangulateTwoView(poses.T_world_cam0[a], first.x_left, poses.T_world_cam1[a],
-                                   first.x_right);
-    } else if (track.observations.size() >= 2) {
-      p_world = triangulateTwoView(poses.T_world_cam0[a], first.x_left, poses.T_world_cam0[a + 1],
-                                   track.observations[1].x_left);
-    } else {
-      continue;
+    // Every observation in the window, left and right (multi-view DLT).
+    views.clear();
+    x.clear();
+    for (std::size_t k = 0; k < track.observations.size(); ++k) {
+      const FeatureFrameObservation& obs = track.observations[k];
+      const std::size_t f = static_cast<std::size_t>(track.anchor_frame) + k;
+      views.push_back(poses.T_world_cam0[f]);
+      x.push_back(obs.x_left);
+      if (obs.stereo) {
+        views.push_back(poses.T_world_cam1[f]);
+        x.push_back(obs.x_right);
+      }
     }
-    const double depth = (poses.T_world_cam0[a].inverse() * p_world).z();
+    const auto p_world = triangulateViews(views, x);
+    if (!p_world) continue;
+    const std::size_t a = static_cast<std::size_t>(track.anchor_frame);
+    const double depth = (poses.T_world_cam0[a].inverse() * *p_world).z();
     if (std::isfinite(depth) && depth > 0.1 && depth < max_depth_m) track.depth_m = depth;
   }
 }

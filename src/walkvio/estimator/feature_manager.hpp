@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "walkvio/core/se3.hpp"
@@ -44,8 +45,8 @@ class FeatureManager {
   bool addFrame(int frame, const vision::FrameFeatures& features, double td_s, double focal_px,
                 double min_parallax_px, int min_tracked, int min_long_tracks);
 
-  /// Triangulates every feature without depth: from its anchor's stereo pair if it has one, else
-  /// from the two first observing frames (linear DLT). Depths outside (0.1, max_depth) stay unset.
+  /// Triangulates every feature without depth from all its observations in the window, left and
+  /// right images (multi-view linear DLT). Depths outside (0.1, max_depth) stay unset.
   void triangulate(const CameraPoses& poses, double max_depth_m);
 
   /// Removes window frame 0: features anchored there move their anchor to frame 1 with the depth
@@ -70,9 +71,9 @@ class FeatureManager {
   int last_tracked_ = 0;
 };
 
-/// Linear triangulation of a point seen at normalized x0 by camera 0 and x1 by camera 1 (poses
-/// world <- camera); the point in world coordinates.
-Eigen::Vector3d triangulateTwoView(const Se3& T_world_cam0, const Eigen::Vector3d& x0,
-                                   const Se3& T_world_cam1, const Eigen::Vector3d& x1);
+/// Linear (DLT) triangulation of a point seen at normalized x[k] by cameras T_world_cam[k]
+/// (k >= 2 views); the point in world coordinates, nullopt when degenerate (at infinity).
+std::optional<Eigen::Vector3d> triangulateViews(const std::vector<Se3>& T_world_cam,
+                                                const std::vector<Eigen::Vector3d>& x);
 
 }  // namespace walkvio::estimator

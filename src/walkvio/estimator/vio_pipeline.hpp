@@ -1,6 +1,7 @@
 #pragma once
-// Images and IMU in, body states out: the front end (FeatureTracker) feeding the Estimator, with
-// per-frame timings for the stats output. Feed measurements in time order.
+// Images, IMU and legs in, body states out: the front end (FeatureTracker) feeding the Estimator,
+// with per-frame timings for the stats output. Feed measurements in time order. Without cameras
+// (leg-inertial) the estimator is clocked by addBlindFrame.
 
 #include <deque>
 #include <functional>
@@ -26,20 +27,30 @@ class VioPipeline {
  public:
   VioPipeline(const EstimatorOptions& options, const vision::TrackerOptions& tracker_options,
               const vision::CameraModel& cam0, const vision::CameraModel& cam1);
+  /// No cameras: only addBlindFrame may clock the estimator (options.use_vision = false).
+  explicit VioPipeline(const EstimatorOptions& options);
 
   void setFrameCallback(std::function<void(const PipelineFrame&)> callback);
   void setImuRateCallback(std::function<void(const EstimatorState&)> callback);
 
+  void setLegKinematics(std::shared_ptr<const legs::LegKinematics> kinematics) {
+    estimator_.setLegKinematics(std::move(kinematics));
+  }
   void addImu(const ImuSample& sample) { estimator_.addImu(sample); }
+  void addJoints(const JointState& joints) { estimator_.addJoints(joints); }
+  void addContact(const ContactState& contact) { estimator_.addContact(contact); }
   /// A stereo pair (right may be empty: left-only frame; left empty: a missing image, reported).
   void addStereo(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right);
+  /// A window frame without image features at t_ns (leg-inertial clock, or a camera blackout).
+  void addBlindFrame(TimeNs t_ns);
   void flush() { estimator_.flush(); }
 
   const Estimator& estimator() const { return estimator_; }
 
  private:
-  vision::FeatureTracker tracker_;
+  std::unique_ptr<vision::FeatureTracker> tracker_;  ///< null without cameras
   Estimator estimator_;
+  void connect();
   std::function<void(const PipelineFrame&)> callback_;
   std::deque<PipelineFrame> pending_;  ///< tracked frames waiting for the estimator
 };

@@ -6,6 +6,7 @@
 //   T_body_cam[c] extrinsics of camera c                      7, PoseManifold
 //   td            camera-to-IMU time offset [s]               1
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <vector>
@@ -18,12 +19,23 @@
 
 namespace walkvio::estimator {
 
+/// Leg kinematics at one window frame (design 2.2), LF RF LH RH.
+struct FootFrame {
+  bool valid = false;  ///< joint data covered the frame's stamp
+  std::array<Eigen::Vector3d, 4> s_body{};  ///< foot points in the body frame [m]
+  std::array<Eigen::Matrix3d, 4> cov_s{};   ///< their covariances [m^2]
+  /// In contact during the whole interval from the previous window frame to this one.
+  std::array<bool, 4> contact_since_previous{};
+};
+
 struct WindowState {
   explicit WindowState(int window_size)
       : t_ns(static_cast<std::size_t>(window_size + 1), 0),
         pose(static_cast<std::size_t>(window_size + 1)),
         speed_bias(static_cast<std::size_t>(window_size + 1)),
-        preintegration(static_cast<std::size_t>(window_size + 1)) {}
+        preintegration(static_cast<std::size_t>(window_size + 1)),
+        feet(static_cast<std::size_t>(window_size + 1)),
+        mean_pixel_motion(static_cast<std::size_t>(window_size + 1), Eigen::Vector2d::Zero()) {}
 
   int size() const { return static_cast<int>(pose.size()); }
 
@@ -50,6 +62,9 @@ struct WindowState {
   std::vector<std::array<double, 9>> speed_bias;
   /// preintegration[i]: from frame i-1 to frame i (null for i = 0).
   std::vector<std::unique_ptr<imu::Preintegration>> preintegration;
+  std::vector<FootFrame> feet;
+  /// d_k of each frame: mean left-image feature motion from the previous tracker frame [px].
+  std::vector<Eigen::Vector2d> mean_pixel_motion;
   std::array<std::array<double, 7>, 2> T_body_cam{};
   std::array<double, 1> td{{0.0}};
 };

@@ -13,6 +13,7 @@ walkvio_add_library(io
     dataset_writer.cpp
     dataset_writer_settings.cpp
     estimator_config.cpp
+    leg_data.cpp
     run_dataset.cpp
   PUBLIC_DEPS walkvio::core walkvio::imu walkvio::legs walkvio::sim walkvio::vision walkvio::estimator
   PRIVATE_DEPS yaml-cpp ${OpenCV_LIBS})

@@ -60,7 +60,77 @@ class Section {
   std::set<std::string> used_;
 };
 
-void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::TrackerOptions& t) {
+void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
+              legs::ContactOptions* contact) {
+  legs.read("weight", l.weight);
+  legs.read("foot_sigma_m", l.foot_sigma_m);
+  legs.read("slip_sigma_m_s", l.slip_sigma_m_s);
+  std::string loss = l.loss == estimator::RobustLoss::kNone
+                         ? "none"
+                         : (l.loss == estimator::RobustLoss::kHuber ? "huber" : "cauchy");
+  legs.read("loss", loss);
+  if (loss == "none") {
+    l.loss = estimator::RobustLoss::kNone;
+  } else if (loss == "huber") {
+    l.loss = estimator::RobustLoss::kHuber;
+  } else if (loss == "cauchy") {
+    l.loss = estimator::RobustLoss::kCauchy;
+  } else {
+    throw ConfigError(path, "legs.loss", "'" + loss + "' is not none, huber or cauchy");
+  }
+  legs.read("loss_scale", l.loss_scale);
+  legs.read("gate", l.gate);
+  legs.read("gate_chi2", l.gate_chi2);
+  legs.read("max_sample_gap_s", l.max_sample_gap_s);
+  legs.read("wait_for_data_s", l.wait_for_data_s);
+  legs.read("frame_rate_hz", l.frame_rate_hz);
+  if (!(l.frame_rate_hz > 0.0)) throw ConfigError(path, "legs.frame_rate_hz", "must be > 0");
+  Section adaptive = legs.section("adaptive");
+  std::string form = estimator::toString(l.adaptive_weight.form);
+  adaptive.read("gamma_form", form);
+  const auto parsed = estimator::gammaFormFromString(form);
+  if (!parsed) throw ConfigError(path, "legs.adaptive.gamma_form", "'" + form + "' is not paper or principal");
+  l.adaptive_weight.form = *parsed;
+  adaptive.read("lambda_ref_px2", l.adaptive_weight.lambda_ref_px2);
+  adaptive.read("gamma_min", l.adaptive_weight.gamma_min);
+  adaptive.read("gamma_max", l.adaptive_weight.gamma_max);
+  adaptive.read("min_frames", l.adaptive_weight.min_frames);
+  adaptive.finish();
+  if (!(l.adaptive_weight.lambda_ref_px2 > 0.0)) {
+    throw ConfigError(path, "legs.adaptive.lambda_ref_px2", "must be > 0");
+  }
+  if (!(l.adaptive_weight.gamma_min > 0.0) ||
+      !(l.adaptive_weight.gamma_max >= l.adaptive_weight.gamma_min)) {
+    throw ConfigError(path, "legs.adaptive.gamma_min", "need 0 < gamma_min <= gamma_max");
+  }
+  Section c = legs.section("contact");
+  legs::ContactOptions unused;
+  legs::ContactOptions& co = contact != nullptr ? *contact : unused;
+  std::string source = legs::toString(co.source);
+  c.read("source", source);
+  try {
+    co.source = legs::contactSourceFromString(source);
+  } catch (const InvalidArgument& e) {
+    throw ConfigError(path, "legs.contact.source", e.what());
+  }
+  c.read("force_on_N", co.force_on_N);
+  c.read("force_off_N", co.force_off_N);
+  c.read("min_hold_s", co.min_hold_s);
+  c.read("force_mid_N", co.force_mid_N);
+  c.read("force_scale_N", co.force_scale_N);
+  c.read("probability_threshold", co.probability_threshold);
+  c.read("probability_band", co.probability_band);
+  c.read("kinematic_weight", co.kinematic_weight);
+  c.read("kinematic_sigma_m_s", co.kinematic_sigma_m_s);
+  c.finish();
+  if (co.force_off_N > co.force_on_N) {
+    throw ConfigError(path, "legs.contact.force_off_N", "must not exceed force_on_N");
+  }
+  legs.finish();
+}
+
+void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::TrackerOptions& t,
+              legs::ContactOptions* contact) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -129,6 +199,7 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   tr.read("stereo_track", t.stereo_track);
   tr.read("stereo_max_vertical_px", t.stereo_max_vertical_px);
   tr.finish();
+  loadLegs(top.section("legs"), path, o.legs, contact);
   top.finish();
   if (o.window_size < 2) throw ConfigError(path, "estimator.window_size", "must be >= 2");
 }
@@ -233,13 +304,14 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
 }  // namespace
 
 ConfigOverrides loadEstimatorConfig(const std::string& path, estimator::EstimatorOptions& options,
-                                    vision::TrackerOptions& tracker) {
+                                    vision::TrackerOptions& tracker,
+                                    legs::ContactOptions* contact) {
   std::ifstream in(path);
   if (!in) throw ParseError(path, "cannot open file");
   std::string first;
   std::getline(in, first);
   if (first.rfind("%YAML", 0) == 0) return loadVins(path, options, tracker);
-  loadOurs(path, options, tracker);
+  loadOurs(path, options, tracker, contact);
   return {};
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "walkvio/estimator/estimator_options.hpp"
+#include "walkvio/legs/contact_detector.hpp"
 #include "walkvio/vision/tracker_options.hpp"
 
 namespace walkvio::io {
@@ -25,6 +26,7 @@ struct ConfigOverrides {
 };
 
 ConfigOverrides loadEstimatorConfig(const std::string& path, estimator::EstimatorOptions& options,
-                                    vision::TrackerOptions& tracker);
+                                    vision::TrackerOptions& tracker,
+                                    legs::ContactOptions* contact = nullptr);
 
 }  // namespace walkvio::io

@@ -148,7 +148,7 @@ YAML::Node loadYaml(const std::string& yaml_path) {
   try {
     return YAML::LoadFile(yaml_path);
   } catch (const YAML::BadFile&) {
-    throw ParseError(yaml_path, "cannot open the robot config");
+    throw ParseError(yaml_path, "cannot open the file");
   } catch (const YAML::ParserException& e) {
     throw ParseError(yaml_path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
   }
@@ -192,6 +192,15 @@ legs::RobotConfig loadRobotConfig(const std::string& yaml_path) {
     config.encoder_noise_rad = r.nonNegative(root["encoder_noise_rad"], "encoder_noise_rad");
   }
   return config;
+}
+
+std::optional<Se3> readBodyTransform(const std::string& body_yaml, const std::string& key) {
+  if (!std::filesystem::exists(body_yaml)) return std::nullopt;
+  const YAML::Node root = loadYaml(body_yaml);
+  const Reader r(body_yaml);
+  r.requireMap(root, "<root>");
+  if (!root[key]) return std::nullopt;
+  return readTransform(r, root[key], key);
 }
 
 }  // namespace walkvio::io

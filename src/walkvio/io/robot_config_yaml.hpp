@@ -6,6 +6,7 @@
 // {rows: 4, cols: 4, data: [16 numbers, row major]}), foot_point_in_foot_link, foot_radius_m,
 // encoder_noise_rad. body = IMU frame; T_body_base maps base coordinates to body coordinates.
 
+#include <optional>
 #include <string>
 
 #include "walkvio/legs/robot_config.hpp"
@@ -16,5 +17,9 @@ namespace walkvio::io {
 /// Throws walkvio::ParseError (unreadable file, YAML syntax, with the line) or
 /// walkvio::ConfigError naming the file and the key (missing, unknown or ill-typed keys).
 legs::RobotConfig loadRobotConfig(const std::string& yaml_path);
+
+/// A transform of a dataset's mav0/body.yaml (e.g. "T_body_base", in either form above); nullopt
+/// if the file or the key does not exist. Throws as loadRobotConfig for a malformed value.
+std::optional<Se3> readBodyTransform(const std::string& body_yaml, const std::string& key);
 
 }  // namespace walkvio::io

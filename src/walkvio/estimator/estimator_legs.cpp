@@ -1,0 +1,153 @@
+// The Estimator's leg part (design 2.2-2.4): joint and contact buffers, the foot points at the
+// window frames, and the leg factors with their weight. Orchestration only; the math is in
+// factors/leg_factor.hpp and adaptive_weight.hpp.
+#include <cmath>
+
+#include "walkvio/core/log.hpp"
+#include "walkvio/estimator/estimator.hpp"
+#include "walkvio/estimator/factors/leg_factor.hpp"
+#include "walkvio/legs/joint_interpolation.hpp"
+
+namespace walkvio::estimator {
+
+void Estimator::setLegKinematics(std::shared_ptr<const legs::LegKinematics> kinematics) {
+  kinematics_ = std::move(kinematics);
+}
+
+void Estimator::addJoints(const JointState& joints) {
+  if (!kinematics_) return;
+  const auto n = static_cast<Eigen::Index>(kinematics_->numJoints());
+  if (joints.position_rad.size() != n ||
+      (joints.velocity_rad_s.size() != 0 && joints.velocity_rad_s.size() != n)) {
+    log::warn("joint state at {} ns has {} positions, the robot {} joints: dropped", joints.t_ns,
+              joints.position_rad.size(), n);
+    return;
+  }
+  if (!joints.position_rad.allFinite() || !joints.velocity_rad_s.allFinite()) {
+    log::warn("joint state at {} ns is not finite: dropped", joints.t_ns);
+    return;
+  }
+  if (!joints_.empty() && joints.t_ns <= joints_.back().t_ns) {
+    log::warn("joint state at {} ns is not after the previous one: dropped", joints.t_ns);
+    return;
+  }
+  joints_.push_back(joints);
+  processQueuedFrames();
+}
+
+void Estimator::addContact(const ContactState& contact) {
+  if (!contacts_.empty() && contact.t_ns <= contacts_.back().t_ns) {
+    log::warn("contact state at {} ns is not after the previous one: dropped", contact.t_ns);
+    return;
+  }
+  contacts_.push_back(contact);
+  processQueuedFrames();
+}
+
+bool Estimator::waitingForLegData(TimeNs t_img) const {
+  if (!options_.legs.enabled || !kinematics_ || joints_.empty()) return false;
+  const bool behind = joints_.back().t_ns < t_img ||
+                      (!contacts_.empty() && contacts_.back().t_ns < t_img);
+  return behind && imu_.back().t_ns < t_img + secondsToNs(options_.legs.wait_for_data_s);
+}
+
+std::optional<Eigen::VectorXd> Estimator::jointsAt(TimeNs t) const {
+  const TimeNs max_gap = secondsToNs(options_.legs.max_sample_gap_s);
+  for (std::size_t k = 0; k < joints_.size(); ++k) {
+    const JointState& b = joints_[k];
+    if (b.t_ns < t) continue;
+    if (b.t_ns == t) return b.position_rad;
+    if (k == 0 || b.t_ns - joints_[k - 1].t_ns > max_gap) return std::nullopt;
+    return legs::interpolateJointPositions(joints_[k - 1], b, t);
+  }
+  return std::nullopt;
+}
+
+bool Estimator::inContactOver(int leg, TimeNs t_a, TimeNs t_b) const {
+  const TimeNs max_gap = secondsToNs(options_.legs.max_sample_gap_s);
+  const auto l = static_cast<std::size_t>(leg);
+  std::optional<TimeNs> t_held;  // stamp of the sample holding at the current time
+  for (const ContactState& c : contacts_) {
+    if (c.t_ns <= t_a) {
+      t_held = c.t_ns;
+      if (!c.in_contact[l]) t_held.reset();
+      continue;
+    }
+    if (!t_held || c.t_ns - *t_held > max_gap) return false;
+    if (c.t_ns > t_b) return true;
+    if (!c.in_contact[l]) return false;
+    t_held = c.t_ns;
+  }
+  return t_held && t_b - *t_held <= max_gap;
+}
+
+FootFrame Estimator::footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous) const {
+  FootFrame feet;
+  if (!options_.legs.enabled || !kinematics_) return feet;
+  const auto q = jointsAt(t_img);
+  if (!q) return feet;
+  feet.valid = true;
+  for (int l = 0; l < kNumLegs; ++l) {
+    const auto k = static_cast<std::size_t>(l);
+    feet.s_body[k] = kinematics_->footPositionBody(l, *q);
+    feet.cov_s[k] = kinematics_->footCovarianceBody(l, *q, options_.legs.encoder_noise_rad, 0.0);
+    feet.contact_since_previous[k] = t_previous && inContactOver(l, *t_previous, t_img);
+  }
+  return feet;
+}
+
+void Estimator::pruneLegData() {
+  // Later frames only need samples from the newest frame's stamp on (plus the one before it).
+  if (newest_ < 0) return;
+  const TimeNs t_keep = window_.t_ns[static_cast<std::size_t>(newest_)];
+  while (joints_.size() > 1 && joints_[1].t_ns <= t_keep) joints_.pop_front();
+  while (contacts_.size() > 1 && contacts_[1].t_ns <= t_keep) contacts_.pop_front();
+}
+
+void Estimator::updateLegWeight() {
+  leg_weight_ = AdaptiveWeight{};
+  if (!options_.legs.enabled || !options_.legs.adaptive || newest_ < 1) return;
+  std::vector<Eigen::Vector2d> d(window_.mean_pixel_motion.begin(),
+                                 window_.mean_pixel_motion.begin() + newest_ + 1);
+  leg_weight_ = computeAdaptiveWeight(d, window_.T_body_cam_of(0).rotation(),
+                                      options_.legs.adaptive_weight);
+}
+
+std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
+  std::vector<LegTerm> terms;
+  const LegOptions& o = options_.legs;
+  const FootFrame& a = window_.feet[static_cast<std::size_t>(j - 1)];
+  const FootFrame& b = window_.feet[static_cast<std::size_t>(j)];
+  if (!o.enabled || !a.valid || !b.valid) return terms;
+  const Se3 T_i = window_.T_world_body(j - 1), T_j = window_.T_world_body(j);
+  const double dt = nsToSeconds(window_.t_ns[static_cast<std::size_t>(j)] -
+                                window_.t_ns[static_cast<std::size_t>(j - 1)]);
+  const double extra = 2.0 * o.foot_sigma_m * o.foot_sigma_m +
+                       (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
+  const Eigen::Matrix3d gamma =
+      o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(o.weight * Eigen::Matrix3d::Identity());
+  for (int l = 0; l < kNumLegs; ++l) {
+    const auto k = static_cast<std::size_t>(l);
+    if (!b.contact_since_previous[k]) continue;
+    LegTerm term;
+    term.pair.s_i_body = a.s_body[k];
+    term.pair.s_j_body = b.s_body[k];
+    const Eigen::Matrix3d sigma =
+        legResidualCovariance(T_i.rotation(), T_j.rotation(), a.cov_s[k], b.cov_s[k], extra);
+    if (!squareRootInformation(sigma, &term.sqrt_information)) continue;
+    term.pair.weight = term.sqrt_information * gamma;
+    term.factor = std::make_shared<LegFactor>(term.pair);
+    term.leg = l;
+    term.slot_j = j;
+    terms.push_back(std::move(term));
+  }
+  return terms;
+}
+
+double Estimator::legChi2(const LegTerm& term) const {
+  const Eigen::Vector3d r = legResidual(term.pair, window_.T_world_body(term.slot_j - 1),
+                                        window_.T_world_body(term.slot_j));
+  return (term.sqrt_information * r).squaredNorm();
+}
+
+}  // namespace walkvio::estimator
