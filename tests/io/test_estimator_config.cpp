@@ -42,6 +42,49 @@ TEST(EstimatorConfig, ShippedFileHoldsTheDefaults) {
   EXPECT_EQ(t.max_cnt, td.max_cnt);
   EXPECT_EQ(t.window_size, td.window_size);
   EXPECT_EQ(t.ransac, td.ransac);
+  // The legs section, its adaptive weight and the contact detector.
+  const estimator::LegOptions ld;
+  EXPECT_EQ(o.legs.weight, ld.weight);
+  EXPECT_EQ(o.legs.foot_sigma_m, ld.foot_sigma_m);
+  EXPECT_EQ(o.legs.gate_chi2, ld.gate_chi2);
+  EXPECT_EQ(o.legs.loss, ld.loss);
+  EXPECT_EQ(o.legs.adaptive_weight.form, ld.adaptive_weight.form);
+  EXPECT_EQ(o.legs.adaptive_weight.lambda_ref_px2, ld.adaptive_weight.lambda_ref_px2);
+  EXPECT_EQ(o.legs.adaptive_weight.gamma_max, ld.adaptive_weight.gamma_max);
+  legs::ContactOptions c;
+  loadEstimatorConfig(std::string(WALKVIO_SOURCE_DIR) + "/config/estimator.yaml", o, t, &c);
+  const legs::ContactOptions cd;
+  EXPECT_EQ(c.source, cd.source);
+  EXPECT_EQ(c.force_on_N, cd.force_on_N);
+  EXPECT_EQ(c.force_off_N, cd.force_off_N);
+  EXPECT_EQ(c.force_mid_N, cd.force_mid_N);
+  EXPECT_EQ(c.kinematic_sigma_m_s, cd.kinematic_sigma_m_s);
+}
+
+TEST(EstimatorConfig, ReadsTheLegSection) {
+  estimator::EstimatorOptions o;
+  vision::TrackerOptions t;
+  legs::ContactOptions c;
+  loadEstimatorConfig(writeConfig("legs.yaml",
+                                  "legs:\n  weight: 2.5\n  loss: huber\n  gate: false\n"
+                                  "  adaptive:\n    gamma_form: principal\n    gamma_max: 3\n"
+                                  "  contact:\n    source: force\n    force_on_N: 30\n"),
+                      o, t, &c);
+  EXPECT_EQ(o.legs.weight, 2.5);
+  EXPECT_EQ(o.legs.loss, estimator::RobustLoss::kHuber);
+  EXPECT_FALSE(o.legs.gate);
+  EXPECT_EQ(o.legs.adaptive_weight.form, estimator::GammaForm::kPrincipal);
+  EXPECT_EQ(o.legs.adaptive_weight.gamma_max, 3.0);
+  EXPECT_EQ(c.source, legs::ContactSource::kForce);
+  EXPECT_EQ(c.force_on_N, 30.0);
+  expectConfigError(writeConfig("loss.yaml", "legs:\n  loss: l2\n"), "legs.loss");
+  expectConfigError(writeConfig("form.yaml", "legs:\n  adaptive:\n    gamma_form: eig\n"),
+                    "legs.adaptive.gamma_form");
+  expectConfigError(writeConfig("src.yaml", "legs:\n  contact:\n    source: guess\n"),
+                    "legs.contact.source");
+  expectConfigError(writeConfig("clamp.yaml", "legs:\n  adaptive:\n    gamma_min: 0\n"),
+                    "legs.adaptive.gamma_min");
+  expectConfigError(writeConfig("legkey.yaml", "legs:\n  wieght: 2\n"), "legs.wieght");
 }
 
 TEST(EstimatorConfig, OnlyPresentKeysChangeTheOptions) {
