@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   commands.push_back(walkvio::apps::addEvalCommand(root));
   commands.push_back(walkvio::apps::addSimCommand(root));
   commands.push_back(walkvio::apps::addRunCommand(root));
+  commands.push_back(walkvio::apps::addBenchCommand(root));
 
   try {
     root.parse(argc, argv);

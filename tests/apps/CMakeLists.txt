@@ -5,3 +5,12 @@ add_test(NAME cli_eval_fixture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval_fixture.sh $<TARGET_FILE:walkvio>
           ${PROJECT_SOURCE_DIR}/../shared/fixtures/rpg_euroc_mh04)
 set_tests_properties(cli_eval_fixture PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.sh $<TARGET_FILE:walkvio>)
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 300)
+add_test(NAME cli_leg_modes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_leg_modes.sh $<TARGET_FILE:walkvio>
+          ${PROJECT_SOURCE_DIR}/../shared/fixtures/go2_mujoco_sim)
+walkvio_add_test(test_bench_aggregate
+  SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
+  DEPS walkvio::eval walkvio::estimator walkvio::io)
+target_include_directories(test_bench_aggregate PRIVATE ${PROJECT_SOURCE_DIR}/apps)

@@ -15,6 +15,7 @@ walkvio_add_library(eval
     evaluate.cpp
     report.cpp
     plots.cpp
+    python_script.cpp
   PUBLIC_DEPS walkvio::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(walkvio_eval PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

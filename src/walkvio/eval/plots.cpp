@@ -1,33 +1,16 @@
 #include "walkvio/eval/plots.hpp"
 
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "plot_eval_script.hpp"  // generated: kPlotEvalScript
 #include "walkvio/core/errors.hpp"
+#include "walkvio/eval/python_script.hpp"
 
 namespace walkvio::eval {
 
-namespace {
-
-std::string pythonInterpreter() {
-  if (const char* env = std::getenv("WALKVIO_PYTHON")) return env;
-  if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
-  return "python3";
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
 
 std::vector<std::string> writePlots(const std::string& dir, const std::string& title,
                                     const std::vector<LabeledResult>& results) {
@@ -66,16 +49,7 @@ std::vector<std::string> writePlots(const std::string& dir, const std::string& t
     out << data.dump();
   }
 
-  const std::string command = shellQuote(pythonInterpreter()) + " - " + shellQuote(data_path) +
-                              " " + shellQuote(dir) + " > /dev/null";
-  std::FILE* pipe = popen(command.c_str(), "w");
-  if (pipe == nullptr) throw Error("cannot start the plotting interpreter: " + command);
-  std::fputs(kPlotEvalScript, pipe);
-  const int status = pclose(pipe);
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error("plotting failed (" + command +
-                "); is python3-matplotlib installed? Run scripts/install-deps.sh");
-  }
+  runPythonScript(kPlotEvalScript, {data_path, dir});
   return {(fs::path(dir) / "trajectories_top.png").string(),
           (fs::path(dir) / "relative_errors.png").string()};
 }

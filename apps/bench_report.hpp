@@ -1,0 +1,151 @@
+#pragma once
+// `walkvio bench` (issue 8, design section 9): the runs of a benchmark, their aggregation over
+// seeds and the report files (table.md laid out like the paper's Table I, results.json,
+// timing.md, PNG figures).
+//
+// Aggregation over seeds: for a table row (one sequence, or a summary over several) and a mode,
+// the value of seed s is the mean over the row's sequences of that run's metric, defined when all
+// those runs succeeded. The row reports mean and sample standard deviation (ddof = 1) over the
+// defined seeds. The reduction of walk-vio against a reference mode, as the paper computes its
+// percentages, is 100 (1 - mean(walk-vio) / mean(reference)) over the seeds where both are
+// defined; the per-seed reductions 100 (1 - walk-vio_s / reference_s) give its spread.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "walkvio/estimator/vio_pipeline.hpp"
+#include "walkvio/eval/evaluate.hpp"
+
+namespace walkvio::apps {
+
+/// The mode whose reductions the table reports (the paper's method).
+inline constexpr const char* kProposedMode = "walk-vio";
+
+/// One generated sequence: a path and a walking motion with a seed.
+struct BenchSequence {
+  std::string path;    ///< square, circle or figure8
+  std::string motion;  ///< small or large
+  std::uint64_t seed = 1;
+  std::string name() const { return path + "_" + motion; }
+  std::string id() const { return name() + "_s" + std::to_string(seed); }
+};
+
+struct BenchConfig {
+  std::string suite = "paper";
+  std::vector<std::pair<std::string, std::string>> sequences;  ///< (path, motion), row order
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> modes;
+  double seconds = 60.0;
+  double speed_m_s = 0.4;
+  int jobs = 1;
+  std::string estimator_config;  ///< empty: the estimator's defaults
+};
+
+/// One estimator run on one sequence, and its evaluation (posyaw, design section 7).
+struct BenchRun {
+  BenchSequence sequence;
+  std::string mode;
+  bool ok = false;
+  std::string error;       ///< why the generation, the run or its evaluation failed
+  std::string trajectory;  ///< output files, relative to the bench folder
+  std::string eval_json;
+  std::string stats_json;
+  eval::EvalResult eval;
+  double wall_s = 0.0;  ///< estimator wall time
+  double data_s = 0.0;  ///< duration of the data processed
+  int resets = 0;
+  std::vector<estimator::PipelineFrame> frames;
+};
+
+/// Mean, sample std (ddof = 1; 0 for one value), min and max; NaN with n = 0 when empty.
+struct Spread {
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double std = std::numeric_limits<double>::quiet_NaN();
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  int n = 0;
+};
+Spread spreadOf(const std::vector<double>& values);
+
+/// One mode in one table row, over seeds.
+struct ModeCell {
+  int n_seeds = 0;  ///< seeds of the row
+  int n_ok = 0;     ///< seeds whose runs all succeeded
+  Spread rmse_m, max_m;
+  Spread rmse_per_distance_perc;  ///< ATE RMSE / ground-truth length * 100
+  Spread rel_trans_perc;          ///< mean relative translation error over the sub-lengths [%]
+  Spread distance_m;
+  int resets = 0;  ///< summed over the row's runs
+};
+
+struct Reduction {
+  double of_mean_perc = std::numeric_limits<double>::quiet_NaN();
+  Spread per_seed_perc;
+};
+
+/// A row of table.md: one sequence, or a summary (all, small motion, large motion).
+struct BenchRow {
+  std::string name;   ///< "circle_large", or "all", "small", "large"
+  std::string label;  ///< as printed
+  bool summary = false;
+  std::vector<std::string> sequences;  ///< the sequence names it averages over
+  std::map<std::string, ModeCell> modes;
+  std::map<std::string, Reduction> reduction_vs;  ///< walk-vio's ATE RMSE reduction per reference
+};
+std::vector<BenchRow> aggregateRows(const BenchConfig& config, const std::vector<BenchRun>& runs);
+
+/// Linear interpolation between closest ranks (numpy's default); NaN with n = 0 when empty.
+struct Percentiles {
+  double median = std::numeric_limits<double>::quiet_NaN();
+  double p90 = std::numeric_limits<double>::quiet_NaN();
+  double p99 = std::numeric_limits<double>::quiet_NaN();
+  std::size_t n = 0;
+};
+Percentiles percentilesOf(std::vector<double> values);
+
+/// Per-frame stage timings of one mode pooled over its successful runs. Front end and total
+/// count every frame; build, solve and marginalization skip frames still initializing.
+struct ModeTiming {
+  std::string mode;
+  std::vector<std::pair<std::string, Percentiles>> stages;  ///< frontend, build, solve, ...
+  int runs = 0;
+  std::size_t frames = 0;
+  double data_s = 0.0;
+  double wall_s = 0.0;
+  double real_time_factor = 0.0;      ///< data_s / wall_s, summed over the runs
+  double min_real_time_factor = 0.0;  ///< of the slowest run
+};
+std::vector<ModeTiming> computeTiming(const BenchConfig& config, const std::vector<BenchRun>& runs);
+
+/// A figure written, or skipped with the reason.
+struct BenchFigure {
+  std::string file;  ///< relative to the bench folder; empty when skipped
+  std::string what;
+  std::string note;
+};
+
+std::string formatBenchTable(const BenchConfig& config, const std::vector<BenchRow>& rows,
+                             const std::vector<BenchRun>& runs,
+                             const std::vector<BenchFigure>& figures);
+std::string formatTimingTable(const BenchConfig& config, const std::vector<ModeTiming>& timing,
+                              double total_wall_s, double generation_wall_s);
+nlohmann::json benchResultsJson(const BenchConfig& config, const std::vector<BenchRun>& runs,
+                                const std::vector<BenchRow>& rows,
+                                const std::vector<ModeTiming>& timing,
+                                const std::vector<BenchFigure>& figures);
+
+/// Ground truth of one sequence id, for the top views.
+using GroundTruthById = std::map<std::string, std::vector<StampedPose>>;
+
+/// Writes DIR/figures/*.png with matplotlib (see bench_plots.py) and the data behind them
+/// (figures/plot_data.json). Throws walkvio::Error if the interpreter fails.
+std::vector<BenchFigure> writeBenchPlots(const std::string& bench_dir, const BenchConfig& config,
+                                         const std::vector<BenchRun>& runs,
+                                         const GroundTruthById& ground_truth);
+
+}  // namespace walkvio::apps

@@ -1,0 +1,29 @@
+#pragma once
+// The work of `walkvio bench`: generate (or reuse) every sequence x seed, run every mode on it,
+// evaluate each run (posyaw, design section 7) and write its files:
+//   <out>/data/<path>_<motion>_s<seed>/            the dataset (+ bench_sequence.json once
+//   complete) <out>/runs/<path>_<motion>_s<seed>/<mode>.tum  the trajectory, .stats.json,
+//   .eval.json
+// A progress line per generated sequence and per run goes to stderr. A run that throws (a mode
+// not available, bad data, nothing to evaluate) is recorded as failed with the message.
+
+#include <string>
+#include <vector>
+
+#include "bench_report.hpp"
+
+namespace walkvio::apps {
+
+struct BenchOutcome {
+  std::vector<BenchRun> runs;  ///< sequence-major, then seed, then mode (config order)
+  GroundTruthById ground_truth;
+  double generation_s = 0.0;  ///< summed over the sequences generated
+  int generated = 0;
+  int reused = 0;
+};
+
+/// force: regenerate every sequence even when a complete one with the same settings exists.
+/// config.jobs sequences (with their runs) are processed at a time, each on its own thread.
+BenchOutcome runBench(const BenchConfig& config, const std::string& out_dir, bool force);
+
+}  // namespace walkvio::apps

@@ -1,0 +1,91 @@
+#include "sim_sequence.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <vector>
+
+#include "command.hpp"
+#include "walkvio/core/errors.hpp"
+#include "walkvio/core/log.hpp"
+#include "walkvio/io/motion_profile_yaml.hpp"
+#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/io/sim_config_yaml.hpp"
+#include "walkvio/sim/generator.hpp"
+
+namespace walkvio::apps {
+namespace {
+namespace fs = std::filesystem;
+
+/// A name ("small") maps to <data>/<folder>/<prefix><name>.yaml; anything that looks like a
+/// file (ends in .yaml/.yml or exists) is taken as a path.
+fs::path resolve(const std::string& value, const fs::path& folder, const std::string& prefix) {
+  const fs::path p(value);
+  if (p.extension() == ".yaml" || p.extension() == ".yml" || fs::exists(p)) return p;
+  const fs::path candidate = dataDir() / folder / (prefix + value + ".yaml");
+  if (!fs::exists(candidate)) {
+    throw InvalidArgument("'" + value + "': no such file and no " + candidate.string() +
+                          " (set WALKVIO_DATA_DIR to the folder holding config/)");
+  }
+  return candidate;
+}
+
+void prepareOutput(const fs::path& out, bool force) {
+  if (fs::exists(out) && !fs::is_directory(out)) {
+    throw InvalidArgument(out.string() + " exists and is not a directory");
+  }
+  if (fs::exists(out) && !fs::is_empty(out)) {
+    if (!force) throw InvalidArgument(out.string() + " is not empty (use --force to overwrite)");
+    fs::remove_all(out / "mav0");
+  }
+  fs::create_directories(out);
+}
+
+}  // namespace
+
+io::DatasetWriteSummary simulateSequence(const SimOptions& o,
+                                         const std::function<void(double)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  sim::GeneratorConfig c;
+  c.seed = o.seed;
+  c.duration_s = o.seconds;
+  c.path.shape = sim::parsePathShape(o.path);
+  c.path.speed_m_s = o.speed;
+
+  std::vector<io::SourceFile> sources;
+  const fs::path motion_file = resolve(o.motion, "config/sim", "motion_");
+  c.motion = io::loadMotionProfile(motion_file.string());
+  c.motion_name = o.motion;
+  sources.push_back({"motion_profile", motion_file.string()});
+  const fs::path robot_file = resolve(o.robot, "config/robots", "");
+  c.robot = io::loadRobotConfig(robot_file.string());
+  c.robot_name = o.robot;
+  sources.push_back({"robot", robot_file.string()});
+  if (!o.config.empty()) {
+    c.sensors = io::loadSensorConfig(o.config);
+    sources.push_back({"sensors", o.config});
+  }
+  if (o.noise_free) c.sensors = sim::noiseFree(c.sensors);
+  if (o.no_images) c.sensors.camera.enabled = false;
+  if (o.blur > 0) c.sensors.camera.blur_samples = o.blur;
+  if (o.slip) c.slip.enabled = true;
+  if (o.world_seed >= 0) c.world_seed = static_cast<std::uint64_t>(o.world_seed);
+
+  const fs::path out(o.out);
+  prepareOutput(out, o.force);
+  const sim::Generator generator(c);
+  log::info("sim: {} s of {} / {} (robot {}, seed {}, {}) -> {}", o.seconds, o.path, o.motion,
+            o.robot, o.seed, generator.hasImages() ? "with images" : "no images", out.string());
+  io::DatasetWriteOptions options;
+  options.png_compression = o.png_compression;
+  options.sources = sources;
+  options.progress = progress;
+  const io::DatasetWriteSummary s = io::writeDataset(generator, out, options);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log::info(
+      "sim: wrote {} stereo frames, {} IMU, {} joint states, {} ground-truth rows in {:.1f} s",
+      s.num_frames, s.num_imu, s.num_joint_states, s.num_ground_truth, wall_s);
+  return s;
+}
+
+}  // namespace walkvio::apps
