@@ -30,7 +30,7 @@ struct BenchArgs {
   std::vector<std::uint64_t> seed_list;
   std::string modes = "vio,vio-leg,walk-vio";
   std::string config;
-  int jobs = 1;
+  int jobs = 2;
   bool force = false;
 };
 
@@ -59,7 +59,7 @@ BenchConfig makeConfig(const BenchArgs& a) {
   } else {
     c.sequences = {{"circle", "small"}, {"circle", "large"}};
   }
-  c.seconds = a.seconds > 0.0 ? a.seconds : (a.suite == "paper" ? 60.0 : 20.0);
+  c.seconds = a.seconds > 0.0 ? a.seconds : (a.suite == "paper" ? 30.0 : 20.0);
   c.speed_m_s = a.speed;
   if (!a.seed_list.empty()) {
     c.seeds = a.seed_list;
@@ -142,7 +142,7 @@ Command addBenchCommand(CLI::App& root) {
       ->check(CLI::IsMember({"paper", "quick"}))
       ->capture_default_str();
   app->add_option("--seconds", a->seconds,
-                  "duration of each sequence [s] (default: 60 for paper, 20 for quick)")
+                  "duration of each sequence [s] (default: 30 for paper, 20 for quick)")
       ->check(CLI::PositiveNumber);
   app->add_option("--speed", a->speed, "commanded walking speed [m/s]")
       ->capture_default_str()
@@ -159,7 +159,7 @@ Command addBenchCommand(CLI::App& root) {
   app->add_option("--config", a->config,
                   "estimator configuration for every run (walkvio run --config)")
       ->check(CLI::ExistingFile);
-  app->add_option("--jobs", a->jobs, "sequences processed in parallel (threads)")
+  app->add_option("--jobs", a->jobs, "sequences processed in parallel (threads; 2 for this project's 2-core target machine)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   app->add_flag("--force", a->force, "regenerate the sequences even when complete ones exist");

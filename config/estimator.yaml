@@ -46,7 +46,7 @@ tracker:
   quality_level: 0.01
   block_size: 3
   pyramid_levels: 3
-  window_size: 21                 # [px] KLT window
+  window_size: 17                 # [px] KLT window (17 costs half of 21 in OpenCV, same accuracy)
   flow_back: true                 # forward-backward check (VINS flow_back)
   flow_back_threshold: 0.5        # [px]
   ransac: true                    # fundamental-matrix RANSAC (VINS has it off)
@@ -56,8 +56,8 @@ tracker:
   stereo_max_vertical_px: 2.0
 legs:                             # leg factors (vio-leg, walk-vio, leg-inertial; the mode switches them on)
   weight: 1.0                     # fixed factor on the leg residual in vio-leg: r* = weight r_L
-  foot_sigma_m: 0.003             # foot point uncertainty per end (contact geometry) [m]
-  slip_sigma_m_s: 0.02            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
+  foot_sigma_m: 0.001             # foot point uncertainty per end (contact geometry) [m]
+  slip_sigma_m_s: 0.01            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
   loss: cauchy                    # robust loss on the whitened leg residual: none, huber, cauchy
   loss_scale: 1.0
   gate: true                      # chi-square gate against slip (drops the foot's interval)
@@ -68,7 +68,7 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   adaptive:                       # walk-vio's weight Gamma (design 2.4)
     gamma_form: paper             # paper: Gamma = P Lambda^1/2; principal: Lambda^1/2 P^T
     lambda_ref_px2: 20.0          # Lambda / lambda_ref = 1 gives weight 1 [px^2]
-    gamma_min: 0.5                # clamp of sqrt(Lambda / lambda_ref)
+    gamma_min: 1.0                # clamp of sqrt(Lambda / lambda_ref): legs never weaker than vio-leg
     gamma_max: 4.0
     min_frames: 3                 # fewer window frames with motion: Gamma = I
   contact:                        # where contacts come from

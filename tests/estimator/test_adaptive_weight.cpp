@@ -74,9 +74,17 @@ TEST(AdaptiveWeight, GammaReproducesTheEigenDecomposition) {
 
 TEST(AdaptiveWeight, LargerWalkingMotionGivesLargerWeights) {
   AdaptiveWeightOptions o;
+  o.gamma_min = 0.01;  // no clamping: compare the raw scaled eigenvalues
+  o.gamma_max = 100.0;
   const AdaptiveWeight small = computeAdaptiveWeight(motions(3, 11, 0.5, 0.5, 0.0), forwardCamera(), o);
   const AdaptiveWeight large = computeAdaptiveWeight(motions(3, 11, 3.0, 3.0, 0.0), forwardCamera(), o);
   EXPECT_GT(large.lambda_scaled.tail<2>().minCoeff(), 4.0 * small.lambda_scaled.tail<2>().maxCoeff());
+  // With the default clamp [1, gamma_max]: small motion keeps the fixed weight, large raises it.
+  const AdaptiveWeightOptions d;
+  const AdaptiveWeight small_d = computeAdaptiveWeight(motions(3, 11, 0.5, 0.5, 0.0), forwardCamera(), d);
+  const AdaptiveWeight large_d = computeAdaptiveWeight(motions(3, 11, 3.0, 3.0, 0.0), forwardCamera(), d);
+  EXPECT_EQ(small_d.lambda_scaled, Eigen::Vector3d::Ones());
+  EXPECT_GT(large_d.lambda_scaled.tail<2>().maxCoeff(), 4.0);
 }
 
 TEST(AdaptiveWeight, ClampsAndFallsBackToIdentity) {

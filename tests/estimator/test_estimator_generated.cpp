@@ -4,6 +4,9 @@
 // a 0.3 s IMU gap, a missing image) is reported and survived.
 #include <gtest/gtest.h>
 
+#include <functional>
+
+#include "walkvio/core/so3.hpp"
 #include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
 #include "walkvio/io/motion_profile_yaml.hpp"
@@ -17,9 +20,16 @@ struct GeneratedRun {
   std::vector<StampedPose> estimate, truth;
   int resets = 0;
   TimeNs first_state_after_start_ns = -1;
+  double td_s = 0.0;     ///< final time offset estimate
+  Se3 T_body_cam0;       ///< final extrinsics estimate
+  Se3 T_body_cam0_true;
 };
 
-GeneratedRun runGenerated(bool use_imu, bool bad_input = false) {
+/// `tweak` edits the options (after the true extrinsics are set); the camera stamps are shifted
+/// by camera_offset_ns (camera clock behind the IMU's: IMU time = stamp + td, td = -offset).
+GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
+                          const std::function<void(EstimatorOptions&)>& tweak = {},
+                          TimeNs camera_offset_ns = 0) {
   const std::string src = WALKVIO_SOURCE_DIR;
   sim::GeneratorConfig config;
   config.seed = 3;  // not a benchmark seed
@@ -36,6 +46,7 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false) {
   options.solver.max_solver_time_s = 10.0;  // iteration-bound, so the result is deterministic
   const sim::PinholeCamera pinhole;
   options.focal_length_px = pinhole.fx;
+  if (tweak) tweak(options);
   const vision::CameraModel camera(vision::pinholeIntrinsics(
       pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
   VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
@@ -60,10 +71,14 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false) {
     }
     if (const auto* frame = std::get_if<sim::StereoFrame>(&*m)) {
       const bool missing = bad_input && t == 7'000'000'000;  // a lost image
-      pipeline.addStereo(frame->t_ns, missing ? cv::Mat() : frame->left, frame->right);
+      pipeline.addStereo(frame->t_ns + camera_offset_ns, missing ? cv::Mat() : frame->left,
+                         frame->right);
     }
   }
   pipeline.flush();
+  run.td_s = pipeline.estimator().timeOffsetS();
+  run.T_body_cam0 = pipeline.estimator().T_body_cam(0);
+  run.T_body_cam0_true = gen.cameraRig().T_body_cam(0);
   return run;
 }
 
@@ -91,6 +106,34 @@ TEST(EstimatorOnGeneratedWalk, SurvivesANanSampleAnImuGapAndAMissingImage) {
   const eval::EvalResult e = eval::evaluate(run.truth, run.estimate);
   std::cout << "vio with bad input: ATE rmse " << e.ate_trans_m.rmse << " m\n";
   EXPECT_LT(e.ate_trans_m.rmse, 0.008);  // the clean run's bound
+}
+
+TEST(EstimatorOnGeneratedWalk, EstimatesTheCameraTimeOffsetOnline) {
+  // Camera stamps 15 ms late: td = -0.015 s must be found from td = 0.
+  const GeneratedRun run = runGenerated(
+      true, false, [](EstimatorOptions& o) { o.estimate_td = true; }, 15'000'000);
+  std::cout << "estimated td " << run.td_s << " s (true -0.015 s)\n";
+  EXPECT_NEAR(run.td_s, -0.015, 0.003);
+  const eval::EvalResult e = eval::evaluate(run.truth, run.estimate);
+  EXPECT_LT(e.ate_trans_m.rmse, 0.008);
+}
+
+TEST(EstimatorOnGeneratedWalk, EstimatesTheCameraExtrinsicsOnline) {
+  // Both cameras' T_body_cam off by 1 deg and 1 cm on the body side (the stereo pair itself is
+  // right): online calibration must bring the rotation error down (measured 1 -> 0.39 deg in
+  // 10 s; the lever arm is barely observable on this short walk: 0.017 m after, not asserted).
+  const Se3 dT(so3::exp(Eigen::Vector3d(0.0, 0.0175, 0.0)), Eigen::Vector3d(0.01, 0.0, 0.0));
+  const GeneratedRun run = runGenerated(true, false, [&dT](EstimatorOptions& o) {
+    o.estimate_extrinsics = true;
+    o.T_body_cam0 = dT * o.T_body_cam0;
+    o.T_body_cam1 = dT * o.T_body_cam1;
+  });
+  const Se3 error = run.T_body_cam0_true.inverse() * run.T_body_cam0;
+  const double angle_deg = Eigen::AngleAxisd(error.quaternion()).angle() * 180.0 / M_PI;
+  std::cout << "extrinsics error after the run: " << angle_deg << " deg, "
+            << error.translation().norm() << " m (start 1 deg, 0.01 m)\n";
+  EXPECT_LT(angle_deg, 0.5);
+  EXPECT_EQ(run.resets, 0);
 }
 
 }  // namespace

@@ -115,7 +115,9 @@ struct Accuracy {
   }
 };
 
-Accuracy run(const TrackerOptions& options) {
+/// Runs the sequence; with predict_rotation, every frame gets the true rotation R_cam_cur_prev
+/// (a perfect gyro) as the KLT prediction.
+Accuracy run(const TrackerOptions& options, bool predict_rotation = false) {
   const Sequence& s = sequence();
   CameraIntrinsics k;
   k.width = s.camera.width;
@@ -130,7 +132,13 @@ Accuracy run(const TrackerOptions& options) {
   Accuracy accuracy;
   for (int f = 0; f < kFrames; ++f) {
     const auto i = static_cast<std::size_t>(f);
-    const FrameFeatures frame = tracker.track(f * kFramePeriodNs, s.left[i], s.right[i]);
+    const Eigen::Matrix3d R_cam_cur_prev =
+        f == 0 ? Eigen::Matrix3d::Identity()
+               : Eigen::Matrix3d(s.T_world_cam0[i].rotation().transpose() *
+                                 s.T_world_cam0[i - 1].rotation());
+    const FrameFeatures frame =
+        predict_rotation ? tracker.track(f * kFramePeriodNs, s.left[i], s.right[i], R_cam_cur_prev)
+                         : tracker.track(f * kFramePeriodNs, s.left[i], s.right[i]);
     EXPECT_EQ(frame.status, FrameStatus::kOk);
     accuracy.rejected_ransac += frame.stats.num_rejected_ransac;
     if (f > 0) accuracy.min_tracked = std::min(accuracy.min_tracked, frame.num_motion_features);
@@ -165,6 +173,19 @@ TEST(TrackerRender, TemporalAndStereoTracksMatchTheGroundTruth) {
   EXPECT_LE(a.wrongFraction(), 0.01);
   EXPECT_GE(a.min_tracked, 120);
   EXPECT_LE(percentile(a.stereo_px, 0.5), 0.3);
+}
+
+// The rotation-predicted KLT (gyro prior, shallow pyramid) keeps the accuracy of the full search.
+TEST(TrackerRender, RotationPredictedTracksMatchTheGroundTruth) {
+  const Accuracy a = run(TrackerOptions{}, true);
+  std::cout << "[render] rotation-predicted temporal: n " << a.temporal_px.size() << ", median "
+            << percentile(a.temporal_px, 0.5) << " px, p90 " << percentile(a.temporal_px, 0.9)
+            << " px, wrong (> 2 px) " << 100.0 * a.wrongFraction() << " %, min tracked/frame "
+            << a.min_tracked << "\n";
+  ASSERT_GT(a.temporal_px.size(), 3000u);
+  EXPECT_LE(percentile(a.temporal_px, 0.5), 0.3);
+  EXPECT_LE(a.wrongFraction(), 0.01);
+  EXPECT_GE(a.min_tracked, 120);
 }
 
 TEST(TrackerRender, RansacDoesNotAddWrongTracks) {

@@ -3,16 +3,21 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "synthetic_images.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/vision/corner_strength.hpp"
 #include "walkvio/vision/debug_draw.hpp"
 #include "walkvio/vision/feature_detection.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
+#include "walkvio/vision/klt_tracking.hpp"
 
 namespace walkvio::vision {
 namespace {
@@ -298,6 +303,192 @@ TEST(FeatureDetection, CornerDetectorGivesTheCornersOfGoodFeaturesToTrack) {
     }
   }
   EXPECT_TRUE(detector.detect(image, mask, 0, TrackerOptions{}).empty());
+}
+
+// The detector evaluates only the free area of the mask; with the dense masks of a full tracker
+// (features up to the image border, flat and noisy image parts) it must still give exactly the
+// corners of cv::goodFeaturesToTrack.
+TEST(FeatureDetection, CornerDetectorMatchesGoodFeaturesToTrackUnderDenseMasks) {
+  CornerDetector detector;
+  cv::RNG rng(7);
+  for (int trial = 0; trial < 6; ++trial) {
+    cv::Mat image;
+    randomTexture(kImageSize, 100 + static_cast<std::uint64_t>(trial)).convertTo(image, CV_8UC1);
+    if (trial % 2 == 1) {
+      image(cv::Rect(0, 0, 200, 480)).setTo(90);  // flat: lambda_min 0
+      cv::Mat noise(image.size(), CV_8UC1);
+      rng.fill(noise, cv::RNG::UNIFORM, 0, 4);
+      image(cv::Rect(400, 0, 240, 480)) += noise(cv::Rect(400, 0, 240, 480));
+    }
+    std::vector<cv::Point2f> points;
+    std::vector<int> lengths;
+    const int num_points = trial < 4 ? 150 : 400;
+    for (int i = 0; i < num_points; ++i) {
+      points.emplace_back(rng.uniform(0.0f, 639.0f), rng.uniform(0.0f, 479.0f));
+      lengths.push_back(rng.uniform(1, 20));
+    }
+    points.emplace_back(0.0f, 0.0f);  // discs cut by the image border
+    points.emplace_back(639.0f, 479.0f);
+    lengths.insert(lengths.end(), {30, 30});
+    cv::Mat mask;
+    applyMinDistanceMask(points, lengths, 30, kImageSize, mask);
+    ASSERT_GT(cv::countNonZero(mask), 0);
+    ASSERT_LT(cv::countNonZero(mask), kImageSize.area() / 2) << "trial " << trial;
+    for (const int max_count : {8, 150}) {
+      TrackerOptions options;
+      std::vector<cv::Point2f> expected;
+      cv::goodFeaturesToTrack(image, expected, max_count, options.quality_level, options.min_dist,
+                              mask, options.block_size);
+      const std::vector<cv::Point2f> corners = detector.detect(image, mask, max_count, options);
+      ASSERT_EQ(corners.size(), expected.size()) << "trial " << trial;
+      ASSERT_FALSE(corners.empty());
+      for (std::size_t i = 0; i < corners.size(); ++i) {
+        EXPECT_EQ(corners[i], expected[i]) << "trial " << trial << ", corner " << i;
+      }
+    }
+  }
+  // A fully occupied mask gives no corners.
+  cv::Mat image;
+  randomTexture(kImageSize, 3).convertTo(image, CV_8UC1);
+  const cv::Mat full(kImageSize, CV_8UC1, cv::Scalar(0));
+  EXPECT_TRUE(detector.detect(image, full, 10, TrackerOptions{}).empty());
+}
+
+// CornerStrengthMap against cv::cornerMinEigenVal (float rounding apart), and the same bits for
+// a pixel whatever rectangle it is computed in (the detector relies on both).
+TEST(CornerStrength, MatchesCornerMinEigenValOnAnyRectangle) {
+  cv::RNG rng(11);
+  for (const int block_size : {3, 5}) {
+    cv::Mat image;
+    randomTexture(kImageSize, 21 + static_cast<std::uint64_t>(block_size))
+        .convertTo(image, CV_8UC1);
+    image(cv::Rect(0, 0, 120, 90)).setTo(77);                   // flat corner: lambda_min 0
+    cv::line(image, {300, 0}, {300, 479}, cv::Scalar(255), 3);  // straight edge
+    cv::Mat expected;
+    cv::cornerMinEigenVal(image, expected, block_size, 3);
+    double largest = 0.0;
+    cv::minMaxLoc(expected, nullptr, &largest);
+    CornerStrengthMap whole;
+    whole.setImage(image, block_size);
+    whole.compute(cv::Rect(0, 0, kImageSize.width, kImageSize.height));
+    const cv::Mat reference = whole.map().clone();
+    double min_value = 0.0;
+    cv::minMaxLoc(reference, &min_value);
+    EXPECT_GE(min_value, 0.0);
+    EXPECT_LE(cv::norm(reference, expected, cv::NORM_INF), 2e-6 * largest)
+        << "block_size " << block_size;
+    CornerStrengthMap parts;
+    parts.setImage(image, block_size);
+    for (int i = 0; i < 200; ++i) {
+      const cv::Rect rect(rng.uniform(-10, kImageSize.width), rng.uniform(-10, kImageSize.height),
+                          rng.uniform(1, 90), rng.uniform(1, 40));
+      parts.compute(rect);
+      const cv::Rect inside = rect & cv::Rect(0, 0, kImageSize.width, kImageSize.height);
+      if (inside.empty()) continue;
+      ASSERT_EQ(cv::norm(parts.map()(inside), reference(inside), cv::NORM_INF), 0.0)
+          << "rectangle " << rect << ", block_size " << block_size;
+    }
+  }
+}
+
+// Two-pass KLT: a prediction the shallow first pass cannot use (here outside the image) is
+// retried on the full pyramid from the point's own pixel; good predictions are kept.
+TEST(KltTracking, FailedPredictionsRetryOnTheFullPyramid) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 31);
+  const cv::Point2f shift(4.3f, -2.6f);
+  TrackerOptions options;
+  ImagePyramid from, to;
+  buildPyramid(window(texture, {80.0, 80.0}, kImageSize), options, from);
+  buildPyramid(window(texture, {80.0 - shift.x, 80.0 - shift.y}, kImageSize), options, to);
+  std::vector<cv::Point2f> points, predicted;
+  std::vector<bool> has_prediction;
+  for (int i = 0; i < 40; ++i) {
+    points.emplace_back(60.0f + 13.0f * static_cast<float>(i),
+                        100.0f + 7.0f * static_cast<float>(i));
+    has_prediction.push_back(i % 4 != 3);
+    // Predictions 0.36 px off for even i, outside the image for odd i.
+    predicted.push_back(i % 2 == 0 ? points.back() + shift + cv::Point2f(0.3f, -0.2f)
+                                   : cv::Point2f(-50.0f, 700.0f));
+  }
+  const KltResult r = trackKltPredicted(from, to, points, predicted, has_prediction, 0, options);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(r.outcome[i], KltOutcome::kOk) << "point " << i;
+    EXPECT_LT(cv::norm(r.points[i] - (points[i] + shift)), 0.05) << "point " << i;
+  }
+}
+
+/// The view of a texture lying on the plane at infinity from a camera rotated by R_cam_ref
+/// (p_cam = R_cam_ref p_ref); the texture is seen by the reference camera with the same focal
+/// length, centred. Rotation-only views are related by homographies, so the motion of every
+/// pixel is known exactly.
+cv::Mat rotatedView(const cv::Mat& texture, const CameraModel& camera,
+                    const Eigen::Matrix3d& R_cam_ref) {
+  const CameraIntrinsics& k = camera.intrinsics();
+  Eigen::Matrix3d K, K_texture;
+  K << k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0;
+  K_texture << k.fx, 0.0, 0.5 * (texture.cols - 1), 0.0, k.fy, 0.5 * (texture.rows - 1), 0.0, 0.0,
+      1.0;
+  const Eigen::Matrix3d view_to_texture = K_texture * R_cam_ref.transpose() * K.inverse();
+  cv::Mat M(3, 3, CV_64F);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) M.at<double>(r, c) = view_to_texture(r, c);
+  }
+  cv::Mat view;
+  cv::warpPerspective(texture, view, M, cv::Size(k.width, k.height),
+                      cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
+  cv::Mat mono;
+  view.convertTo(mono, CV_8UC1);
+  return mono;
+}
+
+// A camera yawing 8 deg per frame (50-80 px of image motion) tracked with a 1-level pyramid:
+// lost without a prediction, tracked to the homography's motion with the gyro's rotation.
+TEST(TrackerSynthetic, RotationPredictionTracksFastTurns) {
+  const cv::Mat texture = randomTexture(cv::Size(960, 720), 41);
+  const CameraModel camera = pinhole();
+  const double yaw = 8.0 * 3.14159265358979323846 / 180.0;
+  std::vector<Eigen::Matrix3d> R_cam_ref;
+  for (int k = 0; k < 6; ++k) {
+    R_cam_ref.push_back(
+        Eigen::AngleAxisd(k % 2 == 0 ? 0.0 : yaw, Eigen::Vector3d::UnitY()).toRotationMatrix());
+  }
+  TrackerOptions options;
+  options.pyramid_levels = 1;
+  options.predicted_levels = 1;
+  FeatureTracker predicted(options, camera), unpredicted(options, camera);
+  for (int k = 0; k < 6; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const cv::Mat image = rotatedView(texture, camera, R_cam_ref[i]);
+    const Eigen::Matrix3d R_cam_cur_prev =
+        k == 0 ? Eigen::Matrix3d::Identity()
+               : Eigen::Matrix3d(R_cam_ref[i] * R_cam_ref[i - 1].transpose());
+    const FrameFeatures with =
+        predicted.track(k * kFramePeriodNs, image, cv::Mat(), R_cam_cur_prev);
+    const FrameFeatures without = unpredicted.track(k * kFramePeriodNs, image);
+    ASSERT_EQ(with.status, FrameStatus::kOk);
+    if (k == 0) continue;
+    // Most features stay in view (about 15 % leave per frame); without prediction almost none
+    // survive the flow-back check.
+    EXPECT_GE(with.num_motion_features, 100) << "frame " << k;
+    EXPECT_LE(without.num_motion_features, 20) << "frame " << k;
+    std::vector<double> errors;
+    for (const FeatureObservation& f : with.features) {
+      if (f.track_length < 2) continue;
+      const Eigen::Vector3d ray =
+          R_cam_cur_prev *
+          Eigen::Vector3d((f.uv_left_prev.x() - camera.intrinsics().cx) / camera.intrinsics().fx,
+                          (f.uv_left_prev.y() - camera.intrinsics().cy) / camera.intrinsics().fy,
+                          1.0);
+      const Eigen::Vector2d truth = *camera.project(ray);
+      errors.push_back((f.uv_left - truth).norm());
+    }
+    std::cout << "[rotation] frame " << k << ": tracked " << with.num_motion_features
+              << " predicted, " << without.num_motion_features << " unpredicted; error median "
+              << median(errors) << " px, max " << *std::max_element(errors.begin(), errors.end())
+              << " px\n";
+    EXPECT_LE(median(errors), 0.15) << "frame " << k;  // 8-bit views, 1/32 px warp steps
+    EXPECT_LE(*std::max_element(errors.begin(), errors.end()), 1.0) << "frame " << k;
+  }
 }
 
 TEST(TrackerSynthetic, DebugImageDrawsTracksSideBySide) {

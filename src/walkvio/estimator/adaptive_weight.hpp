@@ -30,7 +30,7 @@ std::optional<GammaForm> gammaFormFromString(const std::string& name);
 struct AdaptiveWeightOptions {
   GammaForm form = GammaForm::kPaper;
   double lambda_ref_px2 = 20.0;  ///< reference variance sum [px^2]: Lambda = lambda_ref -> weight 1
-  double gamma_min = 0.5;        ///< clamp of sqrt(Lambda / lambda_ref), below
+  double gamma_min = 1.0;        ///< clamp of sqrt(Lambda / lambda_ref), below (1: never below vio-leg)
   double gamma_max = 4.0;        ///< ... and above
   int min_frames = 3;            ///< fewer frames with motion: Gamma = I
 };

@@ -91,6 +91,10 @@ class Estimator {
   /// States of every frame in the window, oldest first (diagnostics).
   std::vector<EstimatorState> windowStates() const;
   int resetCount() const { return reset_count_; }
+  /// Current camera-IMU time offset td [s] (estimated with options.estimate_td).
+  double timeOffsetS() const { return window_.td[0]; }
+  /// Current T_body_cam of camera 0 or 1 (estimated with options.estimate_extrinsics).
+  Se3 T_body_cam(int camera) const { return window_.T_body_cam_of(camera); }
   const EstimatorOptions& options() const { return options_; }
 
  private:

@@ -42,8 +42,8 @@ struct LegOptions {
   double weight = 1.0;    ///< fixed factor on the leg residual (vio-leg): r* = weight r_L
   AdaptiveWeightOptions adaptive_weight;
   double encoder_noise_rad = 0.001;  ///< joint angle noise, 1 sigma
-  double foot_sigma_m = 0.003;       ///< foot point uncertainty per end (contact geometry) [m]
-  double slip_sigma_m_s = 0.02;      ///< foot drift speed in contact, 1 sigma: adds (sigma dt)^2
+  double foot_sigma_m = 0.001;       ///< foot point uncertainty per end (contact geometry) [m]
+  double slip_sigma_m_s = 0.01;      ///< foot drift speed in contact, 1 sigma: adds (sigma dt)^2
   RobustLoss loss = RobustLoss::kCauchy;
   double loss_scale = 1.0;  ///< on the whitened residual
   bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)

@@ -7,6 +7,7 @@ walkvio_add_library(vision
     stereo_geometry.cpp
     frame_features.cpp
     image_input.cpp
+    corner_strength.cpp
     feature_detection.cpp
     klt_tracking.cpp
     outlier_rejection.cpp
@@ -14,3 +15,5 @@ walkvio_add_library(vision
     debug_draw.cpp
   PUBLIC_DEPS walkvio::core Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE_DEPS opencv_video opencv_calib3d)
+# sqrt without errno lets the compiler vectorise the eigenvalue loop; the values are unchanged.
+set_source_files_properties(corner_strength.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -1,7 +1,8 @@
 #include "walkvio/vision/feature_detection.hpp"
 
 #include <algorithm>
-#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
@@ -28,35 +29,123 @@ std::vector<bool> applyMinDistanceMask(const std::vector<cv::Point2f>& points,
   return keep;
 }
 
+namespace {
+
+/// Largest row[x] over the free x of [x0, x0 + count) and `start`; the values are >= 0, so their
+/// bit patterns order as integers (a loop the compiler vectorises).
+float freeMax(const float* __restrict row, const unsigned char* __restrict free, int x0, int count,
+              float start) {
+  std::int32_t best = 0;
+  std::memcpy(&best, &start, sizeof best);
+  for (int k = 0; k < count; ++k) {
+    std::int32_t bits = 0;
+    std::memcpy(&bits, &row[x0 + k], sizeof bits);
+    bits &= -static_cast<std::int32_t>(free[x0 + k] != 0);
+    best = bits > best ? bits : best;
+  }
+  float result = 0.0f;
+  std::memcpy(&result, &best, sizeof result);
+  return result;
+}
+
+/// flags[k] = 1 where pixel x = x0 + k is free and not below any of its 8 neighbours.
+void freeLocalMaxima(const float* __restrict above, const float* __restrict row,
+                     const float* __restrict below, const unsigned char* __restrict free, int x0,
+                     int count, unsigned char* __restrict flags) {
+  for (int k = 0; k < count; ++k) {
+    const int x = x0 + k;
+    const float v = row[x];
+    const bool maximum = (v >= row[x - 1]) & (v >= row[x + 1]) & (v >= above[x - 1]) &
+                         (v >= above[x]) & (v >= above[x + 1]) & (v >= below[x - 1]) &
+                         (v >= below[x]) & (v >= below[x + 1]);
+    flags[k] = static_cast<unsigned char>(maximum & (free[x] != 0));
+  }
+}
+
+/// any[x] |= row[x].
+void orRow(unsigned char* __restrict any, const unsigned char* __restrict row, int count) {
+  for (int x = 0; x < count; ++x) any[x] |= row[x];
+}
+
+}  // namespace
+
+void CornerDetector::findFreeRegions(const cv::Mat& mask, const cv::Size& size) {
+  regions_.clear();
+  if (mask.empty()) {
+    regions_.emplace_back(0, 0, size.width, size.height);
+    return;
+  }
+  column_free_.resize(static_cast<std::size_t>(size.width));
+  unsigned char* free = column_free_.data();
+  for (int y0 = 0; y0 < size.height; y0 += kBandRows) {
+    const int rows = std::min(kBandRows, size.height - y0);
+    std::fill(column_free_.begin(), column_free_.end(), static_cast<unsigned char>(0));
+    for (int y = y0; y < y0 + rows; ++y) orRow(free, mask.ptr<unsigned char>(y), size.width);
+    int start = -1, last = -1;
+    for (int x = 0; x < size.width; ++x) {
+      if (free[x] == 0) continue;
+      if (start >= 0 && x - last > kMergeGapPx) {
+        regions_.emplace_back(start, y0, last - start + 1, rows);
+        start = -1;
+      }
+      if (start < 0) start = x;
+      last = x;
+    }
+    if (start >= 0) regions_.emplace_back(start, y0, last - start + 1, rows);
+  }
+}
+
 std::vector<cv::Point2f> CornerDetector::detect(const cv::Mat& gray, const cv::Mat& mask,
                                                 int max_count, const TrackerOptions& options) {
   std::vector<cv::Point2f> corners;
   if (max_count <= 0 || gray.empty()) return corners;
   CV_Assert(gray.type() == CV_8UC1 &&
             (mask.empty() || (mask.type() == CV_8UC1 && mask.size() == gray.size())));
-
-  cv::cornerMinEigenVal(gray, eig_, options.block_size, 3);
-  double max_strength = 0.0;
-  cv::minMaxLoc(eig_, nullptr, &max_strength, nullptr, nullptr, mask);
-  cv::threshold(eig_, eig_, max_strength * options.quality_level, 0, cv::THRESH_TOZERO);
-  cv::dilate(eig_, dilated_, cv::Mat());
-
-  // Candidates: non-zero local maxima inside the mask, 1 px image border excluded (vectorised
-  // OpenCV passes, then one scan of the few survivors).
-  cv::compare(eig_, dilated_, selected_, cv::CMP_EQ);
-  cv::compare(eig_, 0.0, positive_, cv::CMP_GT);
-  cv::bitwise_and(selected_, positive_, selected_);
-  if (!mask.empty()) cv::bitwise_and(selected_, mask, selected_);
   const int rows = gray.rows, cols = gray.cols;
-  selected_.row(0).setTo(0);
-  selected_.row(rows - 1).setTo(0);
-  selected_.col(0).setTo(0);
-  selected_.col(cols - 1).setTo(0);
-  cv::findNonZero(selected_, locations_);
+  const cv::Rect image(0, 0, cols, rows);
+  findFreeRegions(mask, gray.size());
+
+  // One pass over the free pixels: lambda_min (computed on each region grown by one pixel, the
+  // neighbours of the local-maximum test), its largest value, and the local maxima off the 1 px
+  // image border. With lambda_min >= 0 and so a threshold >= 0, a pixel above the threshold is a
+  // maximum of the thresholded map (cv::threshold THRESH_TOZERO, cv::dilate) exactly when it is a
+  // maximum of the raw map, so the threshold can be applied afterwards.
+  strength_.setImage(gray, options.block_size);
+  const cv::Mat& eig = strength_.map();
+  if (mask.empty()) all_free_.assign(static_cast<std::size_t>(cols), 255);
+  flags_.resize(static_cast<std::size_t>(cols));
+  float max_strength = 0.0f;
   candidates_.clear();
-  for (const cv::Point& p : locations_) {
-    candidates_.push_back({eig_.at<float>(p), p.y * cols + p.x});
+  for (const cv::Rect& region : regions_) {
+    strength_.compute((region + cv::Size(2, 2) - cv::Point(1, 1)) & image);
+    const int x0 = std::max(region.x, 1), x1 = std::min(region.x + region.width, cols - 1);
+    for (int y = region.y; y < region.y + region.height; ++y) {
+      const float* row = eig.ptr<float>(y);
+      const unsigned char* free = mask.empty() ? all_free_.data() : mask.ptr<unsigned char>(y);
+      max_strength = freeMax(row, free, region.x, region.width, max_strength);
+      if (y == 0 || y == rows - 1 || x1 <= x0) continue;
+      freeLocalMaxima(eig.ptr<float>(y - 1), row, eig.ptr<float>(y + 1), free, x0, x1 - x0,
+                      flags_.data());
+      const unsigned char* flags = flags_.data();
+      for (int k = 0; k < x1 - x0; ++k) {
+        if (k + 8 <= x1 - x0) {  // skip 8 flags at a time: maxima are sparse
+          std::uint64_t eight = 0;
+          std::memcpy(&eight, flags + k, sizeof eight);
+          if (eight == 0) {
+            k += 7;
+            continue;
+          }
+        }
+        if (flags[k] != 0) candidates_.push_back({row[x0 + k], y * cols + x0 + k});
+      }
+    }
   }
+  const auto threshold =
+      static_cast<float>(static_cast<double>(max_strength) * options.quality_level);
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(),
+                     [threshold](const Candidate& c) { return !(c.strength > threshold); }),
+      candidates_.end());
   // Strongest first, taken lazily from a heap: only the candidates examined before max_count
   // corners are accepted get ordered (a full sort of all local maxima costs more).
   const auto weaker = [](const Candidate& a, const Candidate& b) {

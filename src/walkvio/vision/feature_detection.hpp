@@ -3,18 +3,25 @@
 // radius min_dist in order of decreasing track length; a track inside the disc of a longer one is
 // dropped, so long tracks keep priority. New corners are detected only outside all discs.
 //
-// CornerDetector is cv::goodFeaturesToTrack (min-eigenvalue corners) step for step, with the
-// same output, but keeps its buffers from call to call: goodFeaturesToTrack allocates several
-// image-sized buffers per call, and the page faults of those fresh allocations cost more than the
-// detection itself on the machines we measured (docs/frontend.md). Steps:
+// CornerDetector computes what cv::goodFeaturesToTrack (min-eigenvalue corners) computes, but
+// keeps its buffers from call to call (goodFeaturesToTrack allocates several image-sized buffers
+// per call, whose page faults cost more than the detection itself on the machines we measured,
+// docs/frontend.md) and evaluates only where the mask is free:
 //   lambda_min(x) = smaller eigenvalue of the block_size x block_size gradient covariance;
 //   keep x where mask(x) != 0, lambda_min(x) > quality_level * max_mask(lambda_min) and x is a
 //   3x3 local maximum (1 px image border excluded); take them strongest first (ties: larger
 //   row-major index first), dropping any within min_dist of one already taken.
+// The free area (about a fifth of the image once max_cnt features are tracked) is covered by
+// rectangles: bands of kBandRows rows, split into runs of columns holding free pixels (runs less
+// than kMergeGapPx apart merged). lambda_min comes from CornerStrengthMap on those rectangles grown
+// by one pixel (equal to cv::cornerMinEigenVal to float rounding, and the same bits wherever a
+// rectangle lies), so the corners are those of goodFeaturesToTrack unless two candidates' strengths
+// differ by less than that rounding.
 
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "walkvio/vision/corner_strength.hpp"
 #include "walkvio/vision/tracker_options.hpp"
 
 namespace walkvio::vision {
@@ -33,12 +40,18 @@ class CornerDetector {
                                   const TrackerOptions& options);
 
  private:
+  static constexpr int kBandRows = 16;
+  static constexpr int kMergeGapPx = 8;
   struct Candidate {
     float strength;
     int index;  // row-major pixel index
   };
-  cv::Mat eig_, dilated_, selected_, positive_;
-  std::vector<cv::Point> locations_;
+  /// Fills regions_ with rectangles covering every free pixel (the whole image without a mask).
+  void findFreeRegions(const cv::Mat& mask, const cv::Size& size);
+
+  CornerStrengthMap strength_;  // lambda_min, valid on the regions grown by one pixel
+  std::vector<unsigned char> column_free_, all_free_, flags_;
+  std::vector<cv::Rect> regions_;
   std::vector<Candidate> candidates_;
   std::vector<std::vector<cv::Point2f>> grid_;
 };

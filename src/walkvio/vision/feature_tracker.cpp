@@ -28,6 +28,7 @@ void validate(const TrackerOptions& o) {
   require(o.klt_epsilon > 0.0, "klt_epsilon must be > 0");
   require(o.flow_back_threshold > 0.0, "flow_back_threshold must be > 0");
   require(o.flow_back_pyramid_levels >= 0, "flow_back_pyramid_levels must be >= 0");
+  require(o.predicted_levels >= 0, "predicted_levels must be >= 0");
   require(o.border_px >= 0, "border_px must be >= 0");
   require(o.F_threshold > 0.0, "F_threshold must be > 0");
   require(o.ransac_confidence > 0.0 && o.ransac_confidence < 1.0,
@@ -81,15 +82,40 @@ cv::Mat FeatureTracker::prepare(const cv::Mat& image, cv::Mat& buffer) {
 }
 
 std::vector<FeatureTracker::Track> FeatureTracker::trackTemporal(
-    const ImagePyramid& pyramid, double dt_s, std::vector<FeatureObservation>& observations,
-    TrackerStats& stats) const {
+    const ImagePyramid& pyramid, const Eigen::Matrix3d* R_cam_cur_prev, double dt_s,
+    std::vector<FeatureObservation>& observations, TrackerStats& stats) const {
   std::vector<Track> tracked;
   if (tracks_.empty() || prev_pyramid_.levels.empty()) return tracked;
 
   std::vector<cv::Point2f> points_prev;
   points_prev.reserve(tracks_.size());
   for (const Track& t : tracks_) points_prev.push_back(t.uv);
-  const KltResult klt = trackKlt(prev_pyramid_, pyramid, points_prev, options_);
+  KltResult klt;
+  if (R_cam_cur_prev == nullptr) {
+    klt = trackKlt(prev_pyramid_, pyramid, points_prev, options_);
+  } else {
+    // A feature whose rotated ray leaves the image is lost: searching for it from its previous
+    // pixel would only find a wrong match.
+    std::vector<cv::Point2f> from, predicted;
+    std::vector<std::size_t> in_view;
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+      const Eigen::Vector3d ray(tracks_[i].xy.x(), tracks_[i].xy.y(), 1.0);
+      const auto uv = left_camera_.project(*R_cam_cur_prev * ray);
+      if (!uv || !left_camera_.inImage(*uv, options_.border_px)) continue;
+      from.push_back(points_prev[i]);
+      predicted.push_back(toCv(*uv));
+      in_view.push_back(i);
+    }
+    const KltResult r = trackKltPredicted(prev_pyramid_, pyramid, from, predicted,
+                                          std::vector<bool>(from.size(), true),
+                                          options_.predicted_levels, options_);
+    klt.points.assign(tracks_.size(), cv::Point2f());
+    klt.outcome.assign(tracks_.size(), KltOutcome::kLost);
+    for (std::size_t j = 0; j < in_view.size(); ++j) {
+      klt.points[in_view[j]] = r.points[j];
+      klt.outcome[in_view[j]] = r.outcome[j];
+    }
+  }
 
   std::vector<std::size_t> source;  // index into tracks_ of each tracked entry
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -148,42 +174,20 @@ void FeatureTracker::matchStereo(const ImagePyramid& left_pyramid,
                                  std::vector<Track>& tracks,
                                  std::vector<FeatureObservation>& observations,
                                  TrackerStats& stats) const {
-  // Pass 1: features matched at k-1 start at their previous disparity on a shallow pyramid.
-  // Pass 2: the others, and pass-1 failures, start at the left pixel on the full pyramid.
-  std::vector<std::size_t> predicted, unpredicted;
+  // Features matched at k-1 start at their previous disparity on a shallow pyramid; the others,
+  // and their failures, start at the left pixel on the full pyramid.
+  std::vector<cv::Point2f> from(tracks.size()), guess(tracks.size());
+  std::vector<bool> predicted(tracks.size(), false);
   for (std::size_t i = 0; i < tracks.size(); ++i) {
-    const bool had_right = tracks[i].has_right && tracks[i].length > 1;
-    (had_right && options_.stereo_predicted_levels >= 0 ? predicted : unpredicted).push_back(i);
+    from[i] = tracks[i].uv;
+    guess[i] = tracks[i].uv + tracks[i].disparity;
+    predicted[i] =
+        tracks[i].has_right && tracks[i].length > 1 && options_.stereo_predicted_levels >= 0;
   }
-  std::vector<KltOutcome> outcome(tracks.size(), KltOutcome::kLost);
-  std::vector<cv::Point2f> uv_right(tracks.size());
-  if (!predicted.empty()) {
-    std::vector<cv::Point2f> from, guess;
-    for (const std::size_t i : predicted) {
-      from.push_back(tracks[i].uv);
-      guess.push_back(tracks[i].uv + tracks[i].disparity);
-    }
-    const KltResult klt =
-        trackKlt(left_pyramid, right_pyramid, from, options_, &guess,
-                 std::min(options_.stereo_predicted_levels, options_.pyramid_levels));
-    for (std::size_t j = 0; j < predicted.size(); ++j) {
-      if (klt.outcome[j] == KltOutcome::kOk) {
-        outcome[predicted[j]] = KltOutcome::kOk;
-        uv_right[predicted[j]] = klt.points[j];
-      } else {
-        unpredicted.push_back(predicted[j]);
-      }
-    }
-  }
-  if (!unpredicted.empty()) {
-    std::vector<cv::Point2f> from;
-    for (const std::size_t i : unpredicted) from.push_back(tracks[i].uv);
-    const KltResult klt = trackKlt(left_pyramid, right_pyramid, from, options_);
-    for (std::size_t j = 0; j < unpredicted.size(); ++j) {
-      outcome[unpredicted[j]] = klt.outcome[j];
-      uv_right[unpredicted[j]] = klt.points[j];
-    }
-  }
+  const KltResult klt = trackKltPredicted(left_pyramid, right_pyramid, from, guess, predicted,
+                                          options_.stereo_predicted_levels, options_);
+  const std::vector<KltOutcome>& outcome = klt.outcome;
+  const std::vector<cv::Point2f>& uv_right = klt.points;
 
   const auto& K0 = left_camera_.intrinsics();
   for (std::size_t i = 0; i < tracks.size(); ++i) {
@@ -217,6 +221,16 @@ void FeatureTracker::matchStereo(const ImagePyramid& left_pyramid,
 }
 
 FrameFeatures FeatureTracker::track(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right) {
+  return process(t_ns, left, right, nullptr);
+}
+
+FrameFeatures FeatureTracker::track(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right,
+                                    const Eigen::Matrix3d& R_cam_cur_prev) {
+  return process(t_ns, left, right, &R_cam_cur_prev);
+}
+
+FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right,
+                                      const Eigen::Matrix3d* R_cam_cur_prev) {
   FrameFeatures frame;
   frame.t_ns = t_ns;
   frame.status = checkImage(left, left_camera_.width(), left_camera_.height());
@@ -236,7 +250,8 @@ FrameFeatures FeatureTracker::track(TimeNs t_ns, const cv::Mat& left, const cv::
 
   // 1-2: temporal tracking with forward-backward check and RANSAC.
   std::vector<FeatureObservation> observations;
-  std::vector<Track> tracks = trackTemporal(pyramid, dt_s, observations, frame.stats);
+  std::vector<Track> tracks =
+      trackTemporal(pyramid, R_cam_cur_prev, dt_s, observations, frame.stats);
 
   // 3: minimum-distance mask (longer tracks first), then replenish.
   std::vector<cv::Point2f> points;

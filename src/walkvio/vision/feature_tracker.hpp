@@ -1,7 +1,8 @@
 #pragma once
 // The visual front end (design 2.1), VINS-Fusion style. Per stereo frame k:
 //  1. track the features of frame k-1 into the left image k with pyramidal KLT and the
-//     forward-backward check; drop those that leave the image;
+//     forward-backward check (starting at rotation-predicted positions if a rotation is given);
+//     drop those that leave the image;
 //  2. reject outliers by RANSAC on the fundamental matrix (undistorted points), if enabled;
 //  3. keep tracks at least min_dist apart, longer tracks first; detect Shi-Tomasi corners outside
 //     the occupied discs until max_cnt features exist; new features get fresh ids;
@@ -42,6 +43,14 @@ class FeatureTracker {
   /// Processes one frame; `right` may be empty for a left-only frame.
   FrameFeatures track(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right = cv::Mat());
 
+  /// As above, with a predicted rotation R_cam_cur_prev of the left camera from frame k-1 to
+  /// frame k (e.g. integrated gyro: p_cur = R_cam_cur_prev p_prev): each feature's search in the
+  /// left image starts at its rotated ray pi(R_cam_cur_prev (x, y, 1)) (far-point assumption) on
+  /// options.predicted_levels pyramid levels, and failures retry unpredicted on the full pyramid.
+  /// A feature whose rotated ray falls outside the image (border_px) counts as lost.
+  FrameFeatures track(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right,
+                      const Eigen::Matrix3d& R_cam_cur_prev);
+
   /// Forgets every track and the previous frame; ids keep increasing.
   void reset();
 
@@ -62,9 +71,13 @@ class FeatureTracker {
   /// Grey (and CLAHE-equalised if enabled) view of an input image; `buffer` holds the result
   /// when a conversion is needed.
   cv::Mat prepare(const cv::Mat& image, cv::Mat& buffer);
-  /// Tracks tracks_ into `pyramid`; returns the survivors (uv, xy updated, length + 1) and fills
-  /// observation fields that depend on frame k-1.
-  std::vector<Track> trackTemporal(const ImagePyramid& pyramid, double dt_s,
+  FrameFeatures process(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right,
+                        const Eigen::Matrix3d* R_cam_cur_prev);
+  /// Tracks tracks_ into `pyramid` (starting at the rotated rays if R_cam_cur_prev is given);
+  /// returns the survivors (uv, xy updated, length + 1) and fills observation fields that depend
+  /// on frame k-1.
+  std::vector<Track> trackTemporal(const ImagePyramid& pyramid,
+                                   const Eigen::Matrix3d* R_cam_cur_prev, double dt_s,
                                    std::vector<FeatureObservation>& observations,
                                    TrackerStats& stats) const;
   void matchStereo(const ImagePyramid& left_pyramid, const ImagePyramid& right_pyramid, double dt_s,

@@ -68,4 +68,45 @@ KltResult trackKlt(const ImagePyramid& from, const ImagePyramid& to,
   return result;
 }
 
+KltResult trackKltPredicted(const ImagePyramid& from, const ImagePyramid& to,
+                            const std::vector<cv::Point2f>& points_from,
+                            const std::vector<cv::Point2f>& predicted,
+                            const std::vector<bool>& has_prediction, int predicted_levels,
+                            const TrackerOptions& options) {
+  KltResult result;
+  result.outcome.assign(points_from.size(), KltOutcome::kLost);
+  result.points.assign(points_from.size(), cv::Point2f());
+  std::vector<std::size_t> first, second;  // indices of the two passes
+  for (std::size_t i = 0; i < points_from.size(); ++i) {
+    (has_prediction[i] ? first : second).push_back(i);
+  }
+  std::vector<cv::Point2f> from_points, guesses;
+  if (!first.empty()) {
+    for (const std::size_t i : first) {
+      from_points.push_back(points_from[i]);
+      guesses.push_back(predicted[i]);
+    }
+    const KltResult klt = trackKlt(from, to, from_points, options, &guesses,
+                                   std::min(predicted_levels, options.pyramid_levels));
+    for (std::size_t j = 0; j < first.size(); ++j) {
+      if (klt.outcome[j] == KltOutcome::kOk) {
+        result.outcome[first[j]] = KltOutcome::kOk;
+        result.points[first[j]] = klt.points[j];
+      } else {
+        second.push_back(first[j]);
+      }
+    }
+  }
+  if (!second.empty()) {
+    from_points.clear();
+    for (const std::size_t i : second) from_points.push_back(points_from[i]);
+    const KltResult klt = trackKlt(from, to, from_points, options);
+    for (std::size_t j = 0; j < second.size(); ++j) {
+      result.outcome[second[j]] = klt.outcome[j];
+      result.points[second[j]] = klt.points[j];
+    }
+  }
+  return result;
+}
+
 }  // namespace walkvio::vision

@@ -3,6 +3,12 @@
 // a point p tracked forward to q is kept if q lies inside the image (border_px) and, with
 // flow_back, if q tracked back (search started at p, flow_back_pyramid_levels levels, as
 // VINS-Fusion does) lands within flow_back_threshold of p.
+// trackKltPredicted runs two passes: points with a predicted position q0 start there on a shallow
+// pyramid (a good guess needs no coarse levels); the others, and the predicted points that fail,
+// start at their own pixel on the full pyramid.
+// The back-track starting at p is cheap but biased: a forward search that converged on a wrong
+// patch passes it whenever the back-track does not move away from p, so a prediction far off
+// inside the image can yield a wrong kOk track (RANSAC and the stereo check catch most).
 
 #include <cstdint>
 #include <opencv2/core.hpp>
@@ -34,5 +40,15 @@ struct KltResult {
 KltResult trackKlt(const ImagePyramid& from, const ImagePyramid& to,
                    const std::vector<cv::Point2f>& points_from, const TrackerOptions& options,
                    const std::vector<cv::Point2f>* initial_guess = nullptr, int max_level = -1);
+
+/// Two-pass tracking: where has_prediction[i], the search starts at predicted[i] with
+/// predicted_levels pyramid levels (clamped to options.pyramid_levels); the rest, and the
+/// predicted points that fail (any outcome but kOk), start at points_from[i] on the full pyramid.
+/// predicted and has_prediction have the size of points_from.
+KltResult trackKltPredicted(const ImagePyramid& from, const ImagePyramid& to,
+                            const std::vector<cv::Point2f>& points_from,
+                            const std::vector<cv::Point2f>& predicted,
+                            const std::vector<bool>& has_prediction, int predicted_levels,
+                            const TrackerOptions& options);
 
 }  // namespace walkvio::vision

@@ -1,7 +1,9 @@
 #pragma once
 // Options of the KLT feature tracker (design section 2.1). Field names follow VINS-Fusion's
 // config keys where it has one (max_cnt, min_dist, F_threshold, flow_back, equalize); the
-// defaults are VINS-Fusion's, except that RANSAC is on (VINS-Fusion ships it switched off).
+// defaults are VINS-Fusion's, except that RANSAC is on (VINS-Fusion ships it switched off) and
+// that the KLT runs a 17x17 window to 0.03 px with a single-level back-check instead of 21x21 to
+// 0.01 px with two levels: half the KLT time at the same accuracy (issue 4, docs/frontend.md).
 // The stereo sanity check and the disparity prediction are ours. docs/frontend.md lists them.
 
 namespace walkvio::vision {
@@ -16,13 +18,18 @@ struct TrackerOptions {
 
   // Pyramidal KLT (cv::calcOpticalFlowPyrLK), frame to frame and left to right.
   int pyramid_levels = 3;            ///< highest pyramid level (0 = no pyramid), VINS maxLevel 3
-  int window_size = 21;              ///< [px] square KLT window side
+  int window_size = 17;              ///< [px] square KLT window side (VINS 21; 17 = 2 x 8 + 1 fits
+                                     ///< OpenCV's 8-pixel SIMD rows, 21 leaves 5 scalar pixels)
   int klt_max_iterations = 30;       ///< iterations per pyramid level
-  double klt_epsilon = 0.01;         ///< [px] iteration stops when the update is below this
+  double klt_epsilon = 0.03;         ///< [px] iteration stops when the update is below this
   bool flow_back = true;             ///< forward-backward check (VINS flow_back)
   double flow_back_threshold = 0.5;  ///< [px] max distance of the back-tracked point to the start
-  int flow_back_pyramid_levels = 1;  ///< back-tracking starts at the start point (VINS: 1 level)
+  int flow_back_pyramid_levels = 0;  ///< back-tracking starts at the start point, so level 0
+                                     ///< suffices (VINS: 1 level)
   int border_px = 1;                 ///< [px] tracks closer than this to the image edge are dropped
+  int predicted_levels = 1;          ///< pyramid levels of frame-to-frame tracking that starts at a
+                                     ///< rotation-predicted position (track() with R_cam_cur_prev);
+                                     ///< failures retry on the full pyramid from the previous pixel
 
   // Outlier rejection: RANSAC on the fundamental matrix between consecutive left frames, on
   // undistorted points expressed in the left camera's ideal pixel frame (fx, fy, cx, cy).
