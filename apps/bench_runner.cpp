@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "run_stats.hpp"
 #include "sim_sequence.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/eval/report.hpp"
 #include "walkvio/io/run_dataset.hpp"
 #include "walkvio/io/trajectory_io.hpp"
@@ -21,10 +21,6 @@
 namespace walkvio::apps {
 namespace {
 namespace fs = std::filesystem;
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
@@ -74,7 +70,7 @@ class Runner {
 
   /// Generates the sequence unless a complete one with the same settings is there.
   void ensureSequence(const BenchSequence& s, const fs::path& dir) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch stopwatch;
     const fs::path marker = dir / "bench_sequence.json";
     const nlohmann::json wanted = sequenceSettings(config_, s);
     const std::string counter = "[gen " + std::to_string(++gen_counter_) + "/" +
@@ -101,7 +97,7 @@ class Runner {
     o.force = true;
     simulateSequence(o, {});
     writeText(marker, wanted.dump(1) + "\n");
-    const double wall_s = secondsSince(start);
+    const double wall_s = stopwatch.elapsedS();
     progress(counter + ": generated in " + std::to_string(static_cast<int>(wall_s + 0.5)) + " s");
     const std::lock_guard<std::mutex> lock(mutex_);
     ++outcome_.generated;
@@ -138,7 +134,7 @@ class Runner {
 
   void runMode(BenchRun& run, const fs::path& data_dir,
                const std::vector<StampedPose>& ground_truth) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch stopwatch;
     const fs::path run_dir = fs::path("runs") / run.sequence.id();
     run.trajectory = (run_dir / (run.mode + ".tum")).string();
     run.stats_json = (run_dir / (run.mode + ".stats.json")).string();
@@ -170,7 +166,7 @@ class Runner {
     } catch (const std::exception& e) {
       run.error = stage + ": " + e.what();
     }
-    report(run, secondsSince(start));
+    report(run, stopwatch.elapsedS());
   }
 
   void report(const BenchRun& run, double wall_s) {

@@ -3,7 +3,6 @@
 // results.json, timing.md and figures/ into --out. The work is bench_runner, the files
 // bench_report.
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "command.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/io/run_dataset.hpp"
 
 namespace walkvio::apps {
@@ -86,7 +86,7 @@ void writeFile(const fs::path& file, const std::string& text) {
 }
 
 int runBenchCommand(const BenchArgs& args) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   const BenchConfig config = makeConfig(args);
   const fs::path out(args.out);
   fs::create_directories(out);
@@ -106,8 +106,7 @@ int runBenchCommand(const BenchArgs& args) {
   }
   const std::vector<BenchRow> rows = aggregateRows(config, outcome.runs);
   const std::vector<ModeTiming> timing = computeTiming(config, outcome.runs);
-  const double total_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total_s = stopwatch.elapsedS();
 
   const std::string table = formatBenchTable(config, rows, outcome.runs, figures);
   writeFile(out / "table.md", table);

@@ -1,12 +1,12 @@
 #include "sim_sequence.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <vector>
 
 #include "command.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/io/motion_profile_yaml.hpp"
 #include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/io/sim_config_yaml.hpp"
@@ -44,7 +44,7 @@ void prepareOutput(const fs::path& out, bool force) {
 
 io::DatasetWriteSummary simulateSequence(const SimOptions& o,
                                          const std::function<void(double)>& progress) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   sim::GeneratorConfig c;
   c.seed = o.seed;
   c.duration_s = o.seconds;
@@ -80,8 +80,7 @@ io::DatasetWriteSummary simulateSequence(const SimOptions& o,
   options.sources = sources;
   options.progress = progress;
   const io::DatasetWriteSummary s = io::writeDataset(generator, out, options);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_s = stopwatch.elapsedS();
   log::info(
       "sim: wrote {} stereo frames, {} IMU, {} joint states, {} ground-truth rows in {:.1f} s",
       s.num_frames, s.num_imu, s.num_joint_states, s.num_ground_truth, wall_s);

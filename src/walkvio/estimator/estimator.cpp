@@ -2,11 +2,11 @@
 
 #include <ceres/ceres.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/so3.hpp"
+#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/estimator/factors/bias_prior_factor.hpp"
 #include "walkvio/estimator/factors/imu_factor.hpp"
 #include "walkvio/estimator/factors/reprojection_factor.hpp"
@@ -54,10 +54,6 @@ std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double scale) {
       break;
   }
   return nullptr;
-}
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
@@ -359,9 +355,9 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
       }
       result.status = EstimatorStatus::kTracking;
       result.state = stateOf(newest_);
-      const auto marg_start = std::chrono::steady_clock::now();
+      const Stopwatch marginalization_time;
       marginalizeAndSlide(true);
-      result.marginalization_ms = msSince(marg_start);
+      result.marginalization_ms = marginalization_time.elapsedMs();
       updatePropagation();
     }
     return result;
@@ -382,16 +378,16 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   }
   rejectOutliers();
   result.state = stateOf(newest_);
-  const auto marg_start = std::chrono::steady_clock::now();
+  const Stopwatch marginalization_time;
   marginalizeAndSlide(keyframe);
-  result.marginalization_ms = msSince(marg_start);
+  result.marginalization_ms = marginalization_time.elapsedMs();
   features_.removeFailures();
   updatePropagation();
   return result;
 }
 
 bool Estimator::optimize(FrameResult& result) {
-  const auto build_start = std::chrono::steady_clock::now();
+  const Stopwatch build_time;
   const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
   for (int i = 1; i <= newest_; ++i) {
     const NavState prev = window_.nav(i - 1);
@@ -501,7 +497,7 @@ bool Estimator::optimize(FrameResult& result) {
       leg_terms.push_back(std::move(term));
     }
   }
-  result.build_ms = msSince(build_start);
+  result.build_ms = build_time.elapsedMs();
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;
@@ -511,7 +507,7 @@ bool Estimator::optimize(FrameResult& result) {
   solver_options.num_threads = 1;
   ceres::Solver::Summary summary;
   const NavState oldest_before = window_.nav(0);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch solve_time;
   ceres::Solve(solver_options, &problem, &summary);
   result.solver_iterations = static_cast<int>(summary.iterations.size());
   // Slip gate: a foot whose residual is implausible at the solution did not stay put; its
@@ -533,7 +529,7 @@ bool Estimator::optimize(FrameResult& result) {
     summary = second;
   }
   holdGauge(oldest_before);
-  result.solver_ms = msSince(start);
+  result.solver_ms = solve_time.elapsedMs();
   for (const ceres::ResidualBlockId id : leg_blocks) {
     if (id == nullptr) continue;
     ++result.leg_factors;
@@ -712,7 +708,10 @@ void Estimator::marginalizeOldest() {
   std::shared_ptr<const ceres::LossFunction> leg_loss(leg_loss_.get(),
                                                       [](const ceres::LossFunction*) {});
   for (const LegTerm& term : legFactors(1)) {
-    marginalizer.addTerm({term.factor, leg_loss, {pose0, window_.pose[1].data()}, {true, false}});
+    marginalizer.addTerm({std::make_shared<LegFactor>(term.pair),
+                          leg_loss,
+                          {pose0, window_.pose[1].data()},
+                          {true, false}});
   }
   const Eigen::Matrix2d sqrt_info = options_.focal_length_px /
                                     options_.solver.reprojection_sigma_px *

@@ -134,8 +134,7 @@ class Estimator {
   FootFrame footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous) const;
   void pruneLegData();
   struct LegTerm {
-    std::shared_ptr<ceres::CostFunction> factor;
-    LegFootPair pair;
+    LegFootPair pair;  ///< the LegFactor's measurement and weight L Gamma
     Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();  ///< L, without Gamma
     int leg = 0;
     int slot_j = 0;

@@ -136,7 +136,6 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
         legResidualCovariance(T_i.rotation(), T_j.rotation(), a.cov_s[k], b.cov_s[k], extra);
     if (!squareRootInformation(sigma, &term.sqrt_information)) continue;
     term.pair.weight = term.sqrt_information * gamma;
-    term.factor = std::make_shared<LegFactor>(term.pair);
     term.leg = l;
     term.slot_j = j;
     terms.push_back(std::move(term));

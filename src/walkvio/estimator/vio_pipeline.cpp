@@ -1,6 +1,7 @@
 #include "walkvio/estimator/vio_pipeline.hpp"
 
-#include <chrono>
+#include "walkvio/core/stopwatch.hpp"
+
 #include <limits>
 
 namespace walkvio::estimator {
@@ -39,15 +40,14 @@ void VioPipeline::setImuRateCallback(std::function<void(const EstimatorState&)> 
 }
 
 void VioPipeline::addStereo(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch frontend_time;
   if (!tracker_) {
     addBlindFrame(t_ns);
     return;
   }
   const vision::FrameFeatures features = tracker_->track(t_ns, left, right);
   PipelineFrame frame;
-  frame.frontend_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame.frontend_ms = frontend_time.elapsedMs();
   frame.num_tracked = features.stats.num_tracked;
   frame.num_stereo = features.stats.num_stereo;
   frame.mean_pixel_motion = features.mean_pixel_motion;

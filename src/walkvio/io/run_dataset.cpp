@@ -1,12 +1,12 @@
 #include "walkvio/io/run_dataset.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/io/camera_yaml.hpp"
 #include "walkvio/io/estimator_config.hpp"
 #include "walkvio/io/euroc_images.hpp"
@@ -50,10 +50,6 @@ fs::path mav0Of(const std::string& dataset) {
   throw ParseError(dataset, "not a dataset folder (no mav0/ with imu0/ inside)");
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 /// The robot config: --robot, else config/robots/<leg0 robot_model>.yaml below data_dir.
 fs::path robotConfigPath(const RunRequest& request, const LegSensorInfo& sensor,
                          const fs::path& mav0) {
@@ -83,7 +79,7 @@ LegInputs readLegInputs(const RunRequest& request, const fs::path& mav0,
                         const legs::ContactOptions& contact_options,
                         estimator::EstimatorOptions& options) {
   // The joint order comes from the robot config, which leg0/sensor.yaml names: read the sensor
-  // info first with an empty order, then the data in the config's order.
+  // info first, then the data in the config's joint order.
   const fs::path leg0 = mav0 / "leg0";
   if (!fs::is_directory(leg0)) {
     throw InvalidArgument(mav0.string() + ": mode " + toString(request.mode) +
@@ -161,15 +157,14 @@ RunOutput runDataset(const RunRequest& request) {
     options.focal_length_px = cal0->intrinsics.fx;
   }
   applyImuNoise(mav0, options);
-  configureMode(request.mode, options);
   if (!request.config.empty()) {
     const ConfigOverrides overrides =
         loadEstimatorConfig(request.config, options, tracker_options, &contact_options);
     if (overrides.T_body_cam0 || overrides.T_body_cam1) {
       log::info("{}: camera extrinsics taken from the config, not the dataset", request.config);
     }
-    configureMode(request.mode, options);  // the mode decides, not the file
   }
+  configureMode(request.mode, options);
 
   const std::vector<ImuSample> imu = readEurocImu((mav0 / "imu0" / "data.csv").string());
   if (imu.empty()) throw ParseError((mav0 / "imu0" / "data.csv").string(), "no IMU samples");
@@ -207,7 +202,7 @@ RunOutput runDataset(const RunRequest& request) {
   const TimeNs t_start = frame_stamps.front();
   const TimeNs t_end = request.max_seconds > 0 ? t_start + secondsToNs(request.max_seconds)
                                                : frame_stamps.back();
-  const auto wall_start = std::chrono::steady_clock::now();
+  const Stopwatch wall_time;
   // Merge the streams by stamp; at equal stamps IMU, joints and contacts precede the frame.
   std::size_t k_imu = 0, k_joint = 0, k_contact = 0;
   const auto feedUntil = [&](TimeNs t) {
@@ -249,7 +244,7 @@ RunOutput runDataset(const RunRequest& request) {
   }
   feedUntil(t_last + secondsToNs(options.legs.wait_for_data_s) + 100'000'000);
   pipeline->flush();
-  output.wall_s = secondsSince(wall_start);
+  output.wall_s = wall_time.elapsedS();
   output.data_s = nsToSeconds(t_last - t_start);
   return output;
 }
