@@ -11,9 +11,12 @@ endif()
 
 option(WALKVIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WALKVIO_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
+option(WALKVIO_SANITIZE "Build every walkvio target with AddressSanitizer and UBSan (scripts/test-sanitizers.sh)" OFF)
+option(WALKVIO_FUZZ "Build the libFuzzer parser targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WalkvioTarget)
+include(WalkvioRos)  # option WALKVIO_WITH_ROS, ON when the ROS1 libraries are found
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
@@ -27,8 +30,7 @@ endif()
 
 # Library modules, in dependency order (design section 3). A module folder that
 # does not exist yet is skipped so the build order of the issues can be followed.
-set(WALKVIO_MODULES "core;imu;vision;legs;sim;eval;estimator;io" CACHE STRING
-  "Library modules to build (a developer may restrict the list while a module is being written)")
+set(WALKVIO_MODULES core imu vision legs sim eval estimator io ros)
 foreach(module ${WALKVIO_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)
     add_subdirectory(src/walkvio/${module})
@@ -39,6 +41,15 @@ add_subdirectory(apps)
 
 if(WALKVIO_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(WALKVIO_SANITIZE AND WALKVIO_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> once it is instrumented:
+  # a false positive of the sanitizer build, in the one file that uses <regex>.
+  set_source_files_properties(tests/sim/test_motion_profile_yaml.cpp DIRECTORY tests/sim
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
+if(WALKVIO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(WALKVIO_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -18,3 +18,24 @@ target_link_libraries(walkvio PRIVATE
 target_compile_definitions(walkvio PRIVATE WALKVIO_VERSION="${PROJECT_VERSION}"
   WALKVIO_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 walkvio_target_settings(walkvio)
+
+# ROS1 (issue 10, docs/ros.md): bag input for `walkvio run`, `walkvio convert`, `sim --bag`, and
+# the walkvio_node executable.
+if(WALKVIO_WITH_ROS AND TARGET walkvio_ros)  # (a build dir whose WALKVIO_MODULES lacks ros: off)
+  target_sources(walkvio PRIVATE cmd_convert.cpp ros_sources.cpp)
+  target_link_libraries(walkvio PRIVATE walkvio::ros)
+  target_compile_definitions(walkvio PRIVATE WALKVIO_WITH_ROS=1)
+  add_executable(walkvio_node ros_node.cpp)
+  target_link_libraries(walkvio_node PRIVATE walkvio::ros walkvio::io walkvio::core)
+  target_compile_definitions(walkvio_node PRIVATE WALKVIO_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+  walkvio_target_settings(walkvio_node)
+  # A ROS package folder for roslaunch/rosrun: ROS_PACKAGE_PATH=<build>/ros_package.
+  set(pkg ${CMAKE_BINARY_DIR}/ros_package/walkvio)
+  add_custom_command(TARGET walkvio_node POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${pkg}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/ros/package.xml ${pkg}/package.xml
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/ros/launch ${pkg}/launch
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ${PROJECT_SOURCE_DIR}/ros/config ${pkg}/config
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:walkvio_node> ${pkg}/walkvio_node
+    VERBATIM)
+endif()

@@ -1,6 +1,7 @@
 // walkvio run: the estimator on a dataset folder (design sections 5 and 6).
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,9 @@
 #include "walkvio/core/log.hpp"
 #include "walkvio/io/run_dataset.hpp"
 #include "walkvio/io/trajectory_io.hpp"
+#ifdef WALKVIO_WITH_ROS
+#include "ros_sources.hpp"
+#endif
 
 namespace walkvio::apps {
 
@@ -24,6 +28,8 @@ struct RunArgs {
   std::string robot;
   std::string stats;
   double max_seconds = -1.0;
+  bool threaded = false;
+  std::string ros_config;  ///< bags only (docs/ros.md)
 };
 
 /// Progress on a terminal: a \r line every 2 %; in a pipe: a line every 10 %.
@@ -58,10 +64,22 @@ int runDataset(const RunArgs& args) {
   request.robot_config = args.robot;
   request.data_dir = dataDir().string();
   request.max_seconds = args.max_seconds;
+  request.threaded = args.threaded;
   Progress progress;
-  request.on_progress = [&progress](double fraction) { progress.update(fraction); };
+  MemoryTrace memory;  // RSS after each frame fed (on_progress is called once per frame)
+  request.on_progress = [&progress, &memory](double fraction) {
+    progress.update(fraction);
+    if (const auto rss = residentSetSizeMb()) memory.rss_mb_per_frame.push_back(*rss);
+  };
+  const bool bag = std::filesystem::path(args.dataset).extension() == ".bag";
+#ifdef WALKVIO_WITH_ROS
+  const io::RunOutput output = bag ? runBag(request, args.ros_config) : io::runDataset(request);
+#else
+  if (bag) throw InvalidArgument(args.dataset + ": bags need a build with WALKVIO_WITH_ROS=ON");
   const io::RunOutput output = io::runDataset(request);
+#endif
   progress.done();
+  memory.rss_mb_final = residentSetSizeMb();
   io::writeTumTrajectory(args.out, output.trajectory);
   log::info("wrote {} poses to {} ({} frames, {:.1f} s of data in {:.1f} s, {} resets)",
             output.trajectory.size(), args.out, output.frames.size(), output.data_s, output.wall_s,
@@ -69,7 +87,7 @@ int runDataset(const RunArgs& args) {
   if (!args.stats.empty()) {
     std::ofstream out(args.stats);
     if (!out) throw Error(args.stats + ": cannot open for writing");
-    out << runStatsJson(request, output).dump(1) << "\n";
+    out << runStatsJson(request, output, &memory).dump(1) << "\n";
   }
   return 0;
 }
@@ -79,7 +97,7 @@ int runDataset(const RunArgs& args) {
 Command addRunCommand(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* app = root.add_subcommand("run", "Run the estimator on a dataset folder");
-  app->add_option("--dataset", args->dataset, "Dataset folder (EuRoC/ASL layout, design 5)")
+  app->add_option("--dataset", args->dataset, "Dataset folder (EuRoC/ASL layout, design 5) or a ROS1 .bag")
       ->required();
   app->add_option("--out", args->out, "Output trajectory (TUM: t x y z qx qy qz qw)")->required();
   app->add_option("--mode", args->mode, "vio, vio-leg, walk-vio or leg-inertial")
@@ -91,6 +109,10 @@ Command addRunCommand(CLI::App& root) {
                   "Robot config YAML (default: config/robots/<leg0/sensor.yaml robot_model>.yaml)");
   app->add_option("--stats", args->stats, "Write per-frame statistics as JSON");
   app->add_option("--max-seconds", args->max_seconds, "Stop after this many seconds of data");
+  app->add_flag("--threaded", args->threaded,
+                "Front end and estimator in two threads (as config pipeline.threaded: true)");
+  app->add_option("--ros-config", args->ros_config,
+                  "Topics and calibration of a .bag dataset (default: <stem>.ros.yaml beside it)");
   return {app, [args] { return runDataset(*args); }};
 }
 

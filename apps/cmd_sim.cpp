@@ -10,6 +10,9 @@
 
 #include "command.hpp"
 #include "sim_sequence.hpp"
+#ifdef WALKVIO_WITH_ROS
+#include "ros_sources.hpp"
+#endif
 
 namespace walkvio::apps {
 namespace {
@@ -34,8 +37,11 @@ std::function<void(double)> progressPrinter() {
   };
 }
 
-int runSim(const SimOptions& o) {
+int runSim(const SimOptions& o, [[maybe_unused]] const std::string& bag) {
   simulateSequence(o, progressPrinter());
+#ifdef WALKVIO_WITH_ROS
+  if (!bag.empty()) folderToBag(o.out, bag, BagWriteArgs{});
+#endif
   return 0;
 }
 
@@ -70,7 +76,12 @@ Command addSimCommand(CLI::App& root) {
   app->add_option("--png-compression", o->png_compression, "PNG compression 0..9")
       ->capture_default_str()
       ->check(CLI::Range(0, 9));
-  return Command{app, [o] { return runSim(*o); }};
+  auto bag = std::make_shared<std::string>();
+#ifdef WALKVIO_WITH_ROS
+  app->add_option("--bag", *bag,
+                  "also write the sequence as a rosbag (+ <stem>.ros.yaml, <stem>.calib/)");
+#endif
+  return Command{app, [o, bag] { return runSim(*o, *bag); }};
 }
 
 }  // namespace walkvio::apps

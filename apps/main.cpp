@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "command.hpp"
+#ifdef WALKVIO_WITH_ROS
+#include "ros_sources.hpp"
+#endif
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
 
@@ -28,6 +31,9 @@ int main(int argc, char** argv) {
   commands.push_back(walkvio::apps::addSimCommand(root));
   commands.push_back(walkvio::apps::addRunCommand(root));
   commands.push_back(walkvio::apps::addBenchCommand(root));
+#ifdef WALKVIO_WITH_ROS
+  commands.push_back(walkvio::apps::addConvertCommand(root));
+#endif
 
   try {
     root.parse(argc, argv);

@@ -1,6 +1,21 @@
 #include "run_stats.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+
 namespace walkvio::apps {
+
+std::optional<double> residentSetSizeMb() {
+  // statm: size resident shared text lib data dt, in pages.
+  std::ifstream statm("/proc/self/statm");
+  long size_pages = 0, resident_pages = 0;
+  if (!(statm >> size_pages >> resident_pages)) return std::nullopt;
+  const long page_bytes = sysconf(_SC_PAGESIZE);
+  if (page_bytes <= 0) return std::nullopt;
+  return static_cast<double>(resident_pages) * static_cast<double>(page_bytes) / (1024.0 * 1024.0);
+}
 
 nlohmann::json frameStatsJson(const estimator::PipelineFrame& f) {
   const estimator::FrameResult& r = f.result;
@@ -29,16 +44,35 @@ nlohmann::json frameStatsJson(const estimator::PipelineFrame& f) {
           {"message", r.message}};
 }
 
-nlohmann::json runStatsJson(const io::RunRequest& request, const io::RunOutput& output) {
+nlohmann::json runStatsJson(const io::RunRequest& request, const io::RunOutput& output,
+                            const MemoryTrace* memory) {
   nlohmann::json frames = nlohmann::json::array();
   for (const auto& f : output.frames) frames.push_back(frameStatsJson(f));
-  return {{"dataset", request.dataset},
-          {"mode", io::toString(request.mode)},
-          {"wall_time_s", output.wall_s},
-          {"data_time_s", output.data_s},
-          {"real_time_factor", output.wall_s > 0.0 ? output.data_s / output.wall_s : 0.0},
-          {"resets", output.resets},
-          {"frames", frames}};
+  nlohmann::json stats = {
+      {"dataset", request.dataset},
+      {"mode", io::toString(request.mode)},
+      {"wall_time_s", output.wall_s},
+      {"data_time_s", output.data_s},
+      {"real_time_factor", output.wall_s > 0.0 ? output.data_s / output.wall_s : 0.0},
+      {"resets", output.resets}};
+  if (memory != nullptr) {
+    const std::vector<double>& rss = memory->rss_mb_per_frame;
+    nlohmann::json after_60s = nullptr;
+    const std::size_t n = std::min(rss.size(), frames.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      frames[k]["rss_mb"] = rss[k];
+      constexpr TimeNs kMinute = 60'000'000'000;
+      const TimeNs since_start = output.frames[k].result.t_ns - output.frames[0].result.t_ns;
+      if (after_60s.is_null() && since_start >= kMinute) after_60s = rss[k];
+    }
+    stats["rss_mb_after_60s"] = after_60s;
+    double peak = memory->rss_mb_final.value_or(0.0);
+    for (const double r : rss) peak = std::max(peak, r);
+    stats["rss_mb_peak"] = peak;
+    stats["rss_mb_final"] = memory->rss_mb_final ? nlohmann::json(*memory->rss_mb_final) : nullptr;
+  }
+  stats["frames"] = frames;
+  return stats;
 }
 
 }  // namespace walkvio::apps

@@ -9,6 +9,18 @@ function(walkvio_target_settings target)
     # Bit-for-bit reproducibility of generated data: no contraction into FMA,
     # no fast-math anywhere.
     -ffp-contract=off -fno-fast-math)
+  # Sanitized builds: every walkvio object is instrumented; the link flags travel to the
+  # executables through the static libraries' interface.
+  if(WALKVIO_SANITIZE OR WALKVIO_FUZZ)
+    target_compile_options(${target} PRIVATE
+      -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+  # Fuzz builds: coverage instrumentation for libFuzzer in the libraries too (the fuzz
+  # executables add -fsanitize=fuzzer, which brings libFuzzer's main).
+  if(WALKVIO_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # walkvio_add_library(<module> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])

@@ -16,7 +16,7 @@ estimator:
   repropagate_accel_bias: 0.1     # bias change that triggers re-integration [m/s^2]
   repropagate_gyro_bias: 0.01     # [rad/s]
   solver:
-    max_num_iterations: 8         # VINS max_num_iterations
+    max_num_iterations: 5         # (VINS: 8) 5 is as accurate on the tuning data and 35 % cheaper
     max_solver_time_s: 0.04       # wall-time budget per optimization (VINS max_solver_time)
     reprojection_huber_px: 1.0    # Huber threshold on the weighted reprojection residual
     reprojection_sigma_px: 1.5    # pixel noise behind the reprojection weight focal / sigma
@@ -32,7 +32,9 @@ estimator:
     max_rotation_jump_deg: 50.0
     min_tracked_features: 4       # fewer in the newest frame for lost_frames frames: failure
     lost_frames: 10
-# imu: overrides the dataset's imu0/sensor.yaml (densities, Kalibr conventions)
+imu:                              # densities: imu0/sensor.yaml's unless given here (Kalibr conventions)
+  accel_noise_inflation: 10.0     # factors on the densities: datasheet values make the IMU
+  gyro_noise_inflation: 3.0       # overconfident on a walking robot (tuned on seed-101 data; README)
 #   accel_noise_density: 2.0e-3   # [m/s^2/sqrt(Hz)]
 #   gyro_noise_density: 1.7e-4    # [rad/s/sqrt(Hz)]
 #   accel_random_walk: 3.0e-3     # [m/s^3/sqrt(Hz)]
@@ -59,7 +61,7 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   foot_sigma_m: 0.001             # foot point uncertainty per end (contact geometry) [m]
   slip_sigma_m_s: 0.01            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
   loss: cauchy                    # robust loss on the whitened leg residual: none, huber, cauchy
-  loss_scale: 1.0
+  loss_scale: 3.0                 # a^2 = 9 on the whitened residual: inliers (|r|^2 ~ 3) keep full weight
   gate: true                      # chi-square gate against slip (drops the foot's interval)
   gate_chi2: 11.34                # 3 dof, p = 0.99
   max_sample_gap_s: 0.05          # joint/contact samples farther apart give no factor [s]
@@ -82,3 +84,5 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
     probability_band: 0.4         # probability hysteresis: on at threshold + band/2, off below - band/2
     kinematic_weight: 2.0         # log-odds weight of the stance-velocity agreement term
     kinematic_sigma_m_s: 0.15     # [m/s] spread of that agreement
+pipeline:
+  threaded: false                 # true: front end and estimator in two threads (docs/speed.md)

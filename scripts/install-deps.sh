@@ -17,6 +17,12 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # benchmarks
   python3 python3-matplotlib python3-numpy  # plots (eval --plots, bench figures)
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: libFuzzer, ASan and UBSan runtimes of clang 14
+  # ROS1 support (WALKVIO_WITH_ROS, docs/ros.md): rosbag C++ API and its include folders, message
+  # headers, roscpp for walkvio_node, and roscore / roslaunch / rosbag play for the live test
+  librosbag-storage-dev libroslz4-dev pluginlib-dev librcpputils-dev librcutils-dev
+  libament-index-cpp-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libstd-msgs-dev libtf2-msgs-dev ros-core rosbash librosbag-dev
 )
 
 missing=()

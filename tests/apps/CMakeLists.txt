@@ -10,6 +10,9 @@ set_tests_properties(cli_bench PROPERTIES TIMEOUT 300)
 add_test(NAME cli_leg_modes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_leg_modes.sh $<TARGET_FILE:walkvio>
           ${PROJECT_SOURCE_DIR}/../shared/fixtures/go2_mujoco_sim)
+add_test(NAME cli_faults
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TARGET_FILE:walkvio>)
+set_tests_properties(cli_faults PROPERTIES TIMEOUT 600)
 walkvio_add_test(test_bench_aggregate
   SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
   DEPS walkvio::eval walkvio::estimator walkvio::io)

@@ -28,3 +28,9 @@ if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
     SOURCES test_estimator_legs_generated.cpp
     DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval)
 endif()
+
+if(TARGET walkvio_sim AND TARGET walkvio_io)
+  walkvio_add_test(test_vio_pipeline_threaded
+    SOURCES test_vio_pipeline_threaded.cpp
+    DEPS walkvio::estimator walkvio::sim walkvio::io)
+endif()

@@ -1,6 +1,9 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "random_states.hpp"
 #include "walkvio/estimator/factors/marginalization.hpp"
 #include "walkvio/estimator/jacobian_check.hpp"
@@ -112,6 +115,134 @@ TEST(Marginalization, EliminatingAVariableKeepsTheSolutionOfTheRest) {
   }
   EXPECT_LT((Eigen::Vector2d(x2[0], x2[1]) - x2_full).norm(), 1e-9);
   EXPECT_LT((Eigen::Vector2d(x3[0], x3[1]) - x3_full).norm(), 1e-9);
+}
+
+/// r = sum_k A_k x_k - z over Euclidean blocks of any size (rows fixed).
+class DenseLinearCost final : public ceres::CostFunction {
+ public:
+  DenseLinearCost(std::vector<Eigen::MatrixXd> A, Eigen::VectorXd z) : A_(std::move(A)), z_(std::move(z)) {
+    for (const auto& a : A_) mutable_parameter_block_sizes()->push_back(static_cast<int>(a.cols()));
+    set_num_residuals(static_cast<int>(z_.size()));
+  }
+  bool Evaluate(double const* const* x, double* r, double** J) const override {
+    Eigen::VectorXd res = -z_;
+    for (std::size_t k = 0; k < A_.size(); ++k) {
+      res += A_[k] * Eigen::Map<const Eigen::VectorXd>(x[k], A_[k].cols());
+      if (J != nullptr && J[k] != nullptr) {
+        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            J[k], A_[k].rows(), A_[k].cols()) = A_[k];
+      }
+    }
+    Eigen::Map<Eigen::VectorXd>(r, res.size()) = res;
+    return true;
+  }
+
+ private:
+  std::vector<Eigen::MatrixXd> A_;
+  Eigen::VectorXd z_;
+};
+
+TEST(Marginalization, LandmarkEliminationEqualsTheDenseSchurComplement) {
+  // The shape of a VIO window's marginalization: a dropped frame state (6-dim) with 30 scalar
+  // landmarks anchored in it, each seen from some of 4 kept frame states (3-dim), and a gauge:
+  // no factor fixes the kept frames' common translation, so H* is singular along it.
+  testing::RandomStates rs(5);
+  std::vector<std::vector<double>> storage;
+  const auto block = [&](int size) {
+    storage.emplace_back(static_cast<std::size_t>(size));
+    for (double& v : storage.back()) v = rs.uniform(-1, 1);
+    return storage.back().data();
+  };
+  storage.reserve(64);
+  double* dropped_frame = block(6);
+  std::vector<double*> kept;
+  for (int f = 0; f < 4; ++f) kept.push_back(block(3));
+  std::vector<double*> landmarks;
+  for (int l = 0; l < 30; ++l) landmarks.push_back(block(1));
+  const auto random = [&](int rows, int cols) {
+    Eigen::MatrixXd A(rows, cols);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) A(i, j) = rs.uniform(-2, 2);
+    return A;
+  };
+  struct DenseTerm {
+    std::shared_ptr<DenseLinearCost> cost;
+    std::vector<double*> blocks;
+  };
+  std::vector<DenseTerm> terms;
+  for (int l = 0; l < 30; ++l) {
+    for (int f = 0; f < 4; ++f) {
+      if ((l + f) % 3 == 0) continue;
+      // A relative observation: the kept frame enters as +B, a translation gauge (B's columns are
+      // the same for all frames, so adding a common offset to all kept frames changes nothing).
+      const Eigen::MatrixXd B = random(2, 3);
+      terms.push_back({std::make_shared<DenseLinearCost>(
+                           std::vector<Eigen::MatrixXd>{random(2, 6), random(2, 1), B, -B},
+                           random(2, 1)),
+                       {dropped_frame, landmarks[static_cast<std::size_t>(l)],
+                        kept[static_cast<std::size_t>(f)], kept[static_cast<std::size_t>((f + 1) % 4)]}});
+    }
+  }
+  terms.push_back({std::make_shared<DenseLinearCost>(std::vector<Eigen::MatrixXd>{random(6, 6)},
+                                                     random(6, 1)),
+                   {dropped_frame}});
+  Marginalizer marginalizer;
+  for (const DenseTerm& t : terms) {
+    std::vector<bool> drop;
+    for (double* b : t.blocks) {
+      drop.push_back(b == dropped_frame ||
+                     std::find(landmarks.begin(), landmarks.end(), b) != landmarks.end());
+    }
+    marginalizer.addTerm({t.cost, nullptr, t.blocks, drop});
+  }
+  const auto prior = marginalizer.marginalize();
+  ASSERT_TRUE(prior.has_value());
+  ASSERT_EQ(prior->blocks.size(), 4U);
+
+  // Reference: dense normal equations over [frame | landmarks | kept in the prior's order].
+  std::vector<double*> order{dropped_frame};
+  order.insert(order.end(), landmarks.begin(), landmarks.end());
+  std::map<const double*, std::pair<int, int>> where;  // offset, size
+  int n = 0;
+  for (double* b : order) where[b] = {n, b == dropped_frame ? 6 : 1}, n += where[b].second;
+  const int m = n;
+  for (const auto& pb : prior->blocks) where[pb.address] = {n, 3}, n += 3;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+  for (const DenseTerm& t : terms) {
+    std::vector<Eigen::MatrixXd> J;
+    Eigen::VectorXd r(t.cost->num_residuals());
+    std::vector<double*> ptrs;
+    for (std::size_t b = 0; b < t.blocks.size(); ++b) {
+      J.emplace_back(Eigen::MatrixXd(t.cost->num_residuals(), t.cost->parameter_block_sizes()[b]));
+    }
+    std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jr;
+    for (const auto& j : J) Jr.emplace_back(j.rows(), j.cols());
+    for (auto& j : Jr) ptrs.push_back(j.data());
+    ASSERT_TRUE(t.cost->Evaluate(t.blocks.data(), r.data(), ptrs.data()));
+    for (std::size_t a = 0; a < t.blocks.size(); ++a) {
+      const auto [oa, sa] = where[t.blocks[a]];
+      g.segment(oa, sa) += Jr[a].transpose() * r;
+      for (std::size_t c = 0; c < t.blocks.size(); ++c) {
+        const auto [oc, sc] = where[t.blocks[c]];
+        H.block(oa, oc, sa, sc) += Jr[a].transpose() * Jr[c];
+      }
+    }
+  }
+  const int k = n - m;
+  const Eigen::MatrixXd Hmm_inv = H.topLeftCorner(m, m).inverse();
+  const Eigen::MatrixXd H_star =
+      H.bottomRightCorner(k, k) - H.bottomLeftCorner(k, m) * Hmm_inv * H.topRightCorner(m, k);
+  const Eigen::VectorXd b_star = g.tail(k) - H.bottomLeftCorner(k, m) * Hmm_inv * g.head(m);
+
+  const Eigen::MatrixXd JtJ = prior->jacobian.transpose() * prior->jacobian;
+  const Eigen::VectorXd Jtr = prior->jacobian.transpose() * prior->residual;
+  EXPECT_LT((JtJ - H_star).norm(), 1e-8 * H_star.norm());
+  EXPECT_LT((Jtr - b_star).norm(), 1e-8 * b_star.norm());
+  // The gauge is kept: H* has a 3-dim null space, and so has the prior.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(JtJ);
+  EXPECT_LT(es.eigenvalues().head(3).cwiseAbs().maxCoeff(), 1e-8 * es.eigenvalues().maxCoeff());
+  EXPECT_GT(es.eigenvalues()(3), 1e-3 * es.eigenvalues().maxCoeff());
 }
 
 /// r = Log-style residual of a pose against a target: [p - p_t, Log(q_t^-1 q)] (6-dim).

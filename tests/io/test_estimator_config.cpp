@@ -142,6 +142,16 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
   expectConfigError(writeConfig("vins_bad.yaml", "%YAML:1.0\nmax_cnt: 120\nfoo_bar: 3\n"),
                     "foo_bar");
   expectConfigError(writeConfig("vins_type.yaml", "%YAML:1.0\nmax_cnt: \"many\"\n"), "max_cnt");
+  // Found by fuzzing: a matrix without data made OpenCV throw cv::Exception out of the reader.
+  expectConfigError(writeConfig("vins_nodata.yaml",
+                                "%YAML:1.0\nbody_T_cam0: !!opencv-matrix\n   rows: 4\n   cols: 4\n"
+                                "   dt: d\n"),
+                    "body_T_cam0");
+  expectConfigError(writeConfig("vins_scaled.yaml",
+                                "%YAML:1.0\nbody_T_cam1: !!opencv-matrix\n   rows: 4\n   cols: 4\n"
+                                "   dt: d\n   data: [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n"),
+                    "body_T_cam1");
+  expectConfigError(writeConfig("vins_nan.yaml", "%YAML:1.0\ntd: .nan\n"), "td");
 }
 
 }  // namespace

@@ -267,6 +267,29 @@ TEST(ReadLegData, NonFiniteRowsAndOutOfOrderStampsAreSkippedAndCounted) {
   EXPECT_EQ(report.forces.skipped_non_finite, 1U);
 }
 
+TEST(ReadLegData, ALoneStampJumpingAheadIsDroppedNotTheRowsAfterIt) {
+  // One joint row 1000 s ahead (a clock glitch): before stamp_order.hpp every later row was
+  // skipped; now that one row goes. A contact row 1000 s behind is skipped as before.
+  const fs::path mav0 = makeMav0("jump");
+  write(mav0, "joint_states.csv",
+        jointCsv(identity(), false) +
+            "1000000001030,0,0,0,0,0,0,0,0,0,0,0,0\n"
+            "1040,0,0,0,0,0,0,0,0,0,0,0,0\n1050,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  write(mav0, "contacts.csv",
+        "#timestamp [ns],LF,RF,LH,RH\n5,1,0,1,0\n6,1,1,1,1\n-999999999993,1,1,1,1\n8,0,0,0,0\n");
+  LegReadReport report;
+  const auto data = readLegData(mav0.string(), jointOrder(), &report);
+  ASSERT_TRUE(data.has_value());
+  ASSERT_EQ(data->joints.size(), 5U);
+  EXPECT_EQ(data->joints[3].t_ns, 1040);
+  EXPECT_EQ(data->joints.back().t_ns, 1050);
+  EXPECT_EQ(report.joints.skipped_out_of_order, 1U);
+  EXPECT_EQ(report.joints.rows_read, 5U);
+  ASSERT_EQ(data->contacts.size(), 3U);
+  EXPECT_EQ(data->contacts.back().t_ns, 8);
+  EXPECT_EQ(report.contacts.skipped_out_of_order, 1U);
+}
+
 const char* kJointsOk =
     "1000,0,0,0,0,0,0,0,0,0,0,0,0\n"
     "2000,0,0,0,0,0,0,0,0,0,0,0,0\n";

@@ -52,6 +52,16 @@ TEST(EurocImages, ReadsWindowsLineEndsAndReportsMissingFiles) {
   EXPECT_EQ(list.missing, std::vector<TimeNs>{150});
 }
 
+TEST(EurocImages, AFileNameTooLongForTheFileSystemIsAMissingImage) {
+  // Found by fuzzing: std::filesystem threw filesystem_error ("File name too long").
+  const auto dir = camDir("euroc_long_name",
+                          "#timestamp [ns],filename\n100,100.png\n150," + std::string(300, 'n') +
+                              ".png\n200,200.png\n");
+  const ImageList list = readEurocImageList(dir.string());
+  EXPECT_EQ(list.images.size(), 2u);
+  EXPECT_EQ(list.missing, std::vector<TimeNs>{150});
+}
+
 TEST(EurocImages, MalformedListsThrowWithTheLine) {
   const auto expectLine = [](const std::string& csv, std::size_t line) {
     try {

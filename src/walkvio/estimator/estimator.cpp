@@ -56,12 +56,23 @@ std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double scale) {
   return nullptr;
 }
 
+imu::ImuNoise inflated(const imu::ImuNoise& noise, double accel_inflation, double gyro_inflation) {
+  imu::ImuNoise out = noise;
+  out.accel_noise_density *= accel_inflation;
+  out.accel_random_walk *= accel_inflation;
+  out.gyro_noise_density *= gyro_inflation;
+  out.gyro_random_walk *= gyro_inflation;
+  return out;
+}
+
 }  // namespace
 
 Estimator::Estimator(const EstimatorOptions& options)
     : options_(options),
       window_(options.window_size),
       reprojection_loss_(std::make_unique<ceres::HuberLoss>(options.solver.reprojection_huber_px)),
+      preintegration_noise_(inflated(options.imu_noise, options.accel_noise_inflation,
+                                     options.gyro_noise_inflation)),
       leg_loss_(makeLoss(options.legs.loss, options.legs.loss_scale)) {
   poseToParameters(options_.T_body_cam0, window_.T_body_cam[0].data());
   poseToParameters(options_.T_body_cam1, window_.T_body_cam[1].data());
@@ -157,7 +168,7 @@ bool Estimator::integrateTo(TimeNs t_img) {
                               : imu::interpolate(imu_[k], imu_[k + 1], t_prev);
   const NavState prev_state = window_.nav(newest_);
   auto pre = std::make_unique<imu::Preintegration>(start, prev_state.accel_bias,
-                                                   prev_state.gyro_bias, options_.imu_noise);
+                                                   prev_state.gyro_bias, preintegration_noise_);
   // Each piece is tagged with the raw sample spacing around it, so interpolation across dropped
   // samples does not pass for measured motion.
   const auto spacing = [this](std::size_t a) {
@@ -401,6 +412,9 @@ bool Estimator::optimize(FrameResult& result) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  // Every block and factor is built here from the window, so Ceres' per-AddResidualBlock checks
+  // (block sizes, duplicate blocks) only cost time.
+  problem_options.disable_all_safety_checks = true;
   ceres::Problem problem(problem_options);
   PoseManifold* manifold = &pose_manifold_;
   for (int i = 0; i <= newest_; ++i) {
@@ -415,7 +429,13 @@ bool Estimator::optimize(FrameResult& result) {
     if (!options_.estimate_extrinsics) problem.SetParameterBlockConstant(ext.data());
   }
   problem.AddParameterBlock(window_.td.data(), 1);
-  if (!options_.estimate_td) problem.SetParameterBlockConstant(window_.td.data());
+  if (!options_.estimate_td) {
+    problem.SetParameterBlockConstant(window_.td.data());
+  } else {
+    // Far from the truth td has spurious minima (feature velocity x td absorbs the motion).
+    problem.SetParameterLowerBound(window_.td.data(), 0, options_.td_s - options_.max_td_change_s);
+    problem.SetParameterUpperBound(window_.td.data(), 0, options_.td_s + options_.max_td_change_s);
+  }
 
   if (prior_) {
     problem.AddResidualBlock(new MarginalizationFactor(prior_), nullptr, prior_blocks_);
@@ -501,6 +521,23 @@ bool Estimator::optimize(FrameResult& result) {
 
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;
+  // The Schur ordering is known (landmarks first, then the frames' states), so Ceres need not
+  // search for an independent set each solve. (Without landmarks, as in leg-inertial, Ceres
+  // picks its own.)
+  if (!inverse_depth_.empty()) {
+    // A group is a std::set ordered by address, so every frame block gets a group of its own:
+    // one group would order the reduced system by heap layout and make runs differ in the last bit.
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (auto& lambda : inverse_depth_) ordering->AddElementToGroup(lambda.data(), 0);
+    int group = 1;
+    for (int i = 0; i <= newest_; ++i) {
+      ordering->AddElementToGroup(window_.pose[static_cast<std::size_t>(i)].data(), group++);
+      ordering->AddElementToGroup(window_.speed_bias[static_cast<std::size_t>(i)].data(), group++);
+    }
+    for (auto& ext : window_.T_body_cam) ordering->AddElementToGroup(ext.data(), group++);
+    ordering->AddElementToGroup(window_.td.data(), group);
+    solver_options.linear_solver_ordering = std::move(ordering);
+  }
   solver_options.trust_region_strategy_type = ceres::DOGLEG;
   solver_options.max_num_iterations = options_.solver.max_num_iterations;
   solver_options.max_solver_time_in_seconds = options_.solver.max_solver_time_s;

@@ -166,6 +166,7 @@ class Estimator {
   std::shared_ptr<const MarginalizationPrior> prior_;
   std::vector<double*> prior_blocks_;  ///< current addresses of the prior's blocks
   std::unique_ptr<ceres::LossFunction> reprojection_loss_;
+  imu::ImuNoise preintegration_noise_;  ///< options_.imu_noise, inflated
   PoseManifold pose_manifold_;
 
   std::shared_ptr<const legs::LegKinematics> kinematics_;

@@ -11,7 +11,9 @@
 namespace walkvio::estimator {
 
 struct SolverOptions {
-  int max_num_iterations = 8;          ///< per window optimization (VINS max_num_iterations)
+  /// Per window optimization (VINS max_num_iterations, 8 there): on the tuning sequences 5 gives
+  /// the same ATE (mean 0.0058 m against 0.0061 m at 8) at 5/8 of the solver time.
+  int max_num_iterations = 5;
   double max_solver_time_s = 0.04;     ///< wall-time budget per optimization (VINS max_solver_time)
   double reprojection_huber_px = 1.0;  ///< Huber threshold on the weighted reprojection residual
   double reprojection_sigma_px = 1.5;  ///< pixel noise behind the reprojection weight focal/sigma
@@ -45,7 +47,9 @@ struct LegOptions {
   double foot_sigma_m = 0.001;       ///< foot point uncertainty per end (contact geometry) [m]
   double slip_sigma_m_s = 0.01;      ///< foot drift speed in contact, 1 sigma: adds (sigma dt)^2
   RobustLoss loss = RobustLoss::kCauchy;
-  double loss_scale = 1.0;  ///< on the whitened residual
+  /// a of the loss on the whitened 3-dof residual. At 1, a Cauchy loss treats inliers (|r|^2 ~ 3)
+  /// as outliers and biased the scale by 0.5 % (README, legs); 3 keeps them near full weight.
+  double loss_scale = 3.0;
   bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)
   double gate_chi2 = 11.34;                ///< p = 0.99
   double max_sample_gap_s = 0.05;          ///< joint / contact samples farther apart: no factor
@@ -57,6 +61,13 @@ struct EstimatorOptions {
   int window_size = 10;              ///< frames in the window besides the newest (VINS WINDOW_SIZE)
   double gravity_m_s2 = 9.81;        ///< VINS g_norm
   imu::ImuNoise imu_noise;           ///< VINS acc_n, gyr_n, acc_w, gyr_w (as densities)
+  /// Factors on the IMU densities (white noise and random walk) in the preintegration. The
+  /// datasheet densities ignore what discrete-time preintegration of a walking robot's vibration
+  /// loses (sculling between 100 Hz samples, touchdown shocks): with them the IMU is overconfident
+  /// and biases the scale by 0.2-0.4 % (README, "IMU noise"). VINS-Fusion's configs inflate by
+  /// 40-60x for the same reason. The gyro is inflated less: at 10x the online td is lost.
+  double accel_noise_inflation = 10.0;
+  double gyro_noise_inflation = 3.0;
   Se3 T_body_cam0;                   ///< VINS body_T_cam0
   Se3 T_body_cam1;                   ///< VINS body_T_cam1
   double focal_length_px = 385.75;   ///< for the reprojection weight
@@ -65,6 +76,7 @@ struct EstimatorOptions {
   bool estimate_extrinsics = false;  ///< VINS estimate_extrinsic
   bool estimate_td = false;          ///< VINS estimate_td
   double td_s = 0.0;                 ///< camera stamp + td = IMU time (VINS td)
+  double max_td_change_s = 0.03;     ///< online td stays within td_s +- this (a box bound)
   int min_observations = 4;          ///< frames a feature needs to enter the optimization
   double outlier_reprojection_px = 3.0;   ///< features with a larger mean error are removed
   double max_depth_m = 60.0;              ///< triangulated points farther away are not used

@@ -232,6 +232,8 @@ vision::CameraCalibration readVinsCameraYaml(const std::string& path) {
     storage.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     throw ParseError(path, "not a readable OpenCV YAML file: " + e.msg);
+  } catch (const std::exception& e) {  // OpenCV's parser also lets std::length_error out
+    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
   }
   if (!storage.isOpened()) throw ParseError(path, "not a readable OpenCV YAML file");
   const VinsReader reader(path);

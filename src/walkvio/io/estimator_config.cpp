@@ -2,12 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <set>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
 
@@ -47,7 +49,8 @@ class Section {
   void finish() const {
     if (!present_) return;
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key =
+          yamlKeyName(entry.first, file_, prefix_.empty() ? "" : prefix_.substr(0, prefix_.size() - 1));
       if (!used_.count(key)) throw ConfigError(file_, prefix_ + key, "unknown key");
     }
   }
@@ -130,7 +133,7 @@ void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
 }
 
 void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::TrackerOptions& t,
-              legs::ContactOptions* contact) {
+              legs::ContactOptions* contact, estimator::PipelineOptions* pipeline) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -147,6 +150,7 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   est.read("estimate_extrinsics", o.estimate_extrinsics);
   est.read("estimate_td", o.estimate_td);
   est.read("td_s", o.td_s);
+  est.read("max_td_change_s", o.max_td_change_s);
   est.read("min_observations", o.min_observations);
   est.read("outlier_reprojection_px", o.outlier_reprojection_px);
   est.read("max_depth_m", o.max_depth_m);
@@ -180,6 +184,14 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   imu.read("gyro_noise_density", o.imu_noise.gyro_noise_density);
   imu.read("accel_random_walk", o.imu_noise.accel_random_walk);
   imu.read("gyro_random_walk", o.imu_noise.gyro_random_walk);
+  imu.read("accel_noise_inflation", o.accel_noise_inflation);
+  imu.read("gyro_noise_inflation", o.gyro_noise_inflation);
+  for (const auto& [name, value] : {std::pair{"imu.accel_noise_inflation", o.accel_noise_inflation},
+                                   std::pair{"imu.gyro_noise_inflation", o.gyro_noise_inflation}}) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw ConfigError(path, name, "must be a finite number > 0");
+    }
+  }
   imu.read("max_sample_gap_s", o.imu_noise.max_sample_gap_s);
   imu.read("gap_accel_sigma", o.imu_noise.gap_accel_sigma);
   imu.read("gap_gyro_sigma", o.imu_noise.gap_gyro_sigma);
@@ -200,6 +212,10 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   tr.read("stereo_max_vertical_px", t.stereo_max_vertical_px);
   tr.finish();
   loadLegs(top.section("legs"), path, o.legs, contact);
+  Section pipe = top.section("pipeline");
+  estimator::PipelineOptions unused_pipeline;
+  pipe.read("threaded", (pipeline != nullptr ? *pipeline : unused_pipeline).threaded);
+  pipe.finish();
   top.finish();
   if (o.window_size < 2) throw ConfigError(path, "estimator.window_size", "must be >= 2");
 }
@@ -231,6 +247,14 @@ const std::set<std::string>& ignoredVinsKeys() {
   return kKeys;
 }
 
+/// A VINS-Fusion config's acc_n, gyr_n, acc_w, gyr_w are already the tuned (inflated) densities,
+/// so they replace the dataset's values and switch our inflation off.
+void setVinsImuNoise(estimator::EstimatorOptions& o, double& density, double value) {
+  density = value;
+  o.accel_noise_inflation = 1.0;
+  o.gyro_noise_inflation = 1.0;
+}
+
 ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
                          vision::TrackerOptions& t) {
   cv::FileStorage fs;
@@ -238,20 +262,40 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
     fs.open(path, cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
     throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
+  } catch (const std::exception& e) {  // OpenCV's parser also lets std::length_error out
+    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
   }
   if (!fs.isOpened()) throw ParseError(path, "cannot open file");
   ConfigOverrides overrides;
   const auto number = [&](const cv::FileNode& n, const std::string& key) {
     if (!n.isReal() && !n.isInt()) throw ConfigError(path, key, "expected a number");
-    return static_cast<double>(n);
+    const double value = static_cast<double>(n);
+    if (!std::isfinite(value)) throw ConfigError(path, key, "expected a finite number");
+    return value;
   };
   const auto matrix = [&](const cv::FileNode& n, const std::string& key) {
+    // Checked before decoding: OpenCV allocates whatever rows x cols says.
+    if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || static_cast<int>(n["rows"]) != 4 ||
+        static_cast<int>(n["cols"]) != 4) {
+      throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
+    }
     cv::Mat m;
-    n >> m;
-    if (m.rows != 4 || m.cols != 4) throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
+    try {
+      n >> m;  // OpenCV asserts on a malformed !!opencv-matrix (no data, wrong count, ...)
+    } catch (const cv::Exception& e) {
+      throw ConfigError(path, key, "not a valid opencv-matrix: " + e.msg);
+    }
+    if (m.rows != 4 || m.cols != 4 || m.channels() != 1) {
+      throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
+    }
     Eigen::Matrix4d T;
     cv::cv2eigen(m, T);
-    return Se3(Eigen::Matrix3d(T.topLeftCorner<3, 3>()), Eigen::Vector3d(T.topRightCorner<3, 1>()));
+    const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+    if (!T.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3 ||
+        R.determinant() < 0.0) {
+      throw ConfigError(path, key, "not a rigid transform (rotation not orthonormal)");
+    }
+    return Se3(R, Eigen::Vector3d(T.topRightCorner<3, 1>()));
   };
   for (const cv::FileNode& n : fs.root()) {
     const std::string key = n.name();
@@ -273,13 +317,13 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
     else if (key == "keyframe_parallax")
       o.keyframe.min_parallax_px = number(n, key);
     else if (key == "acc_n")
-      o.imu_noise.accel_noise_density = number(n, key);
+      setVinsImuNoise(o, o.imu_noise.accel_noise_density, number(n, key));
     else if (key == "gyr_n")
-      o.imu_noise.gyro_noise_density = number(n, key);
+      setVinsImuNoise(o, o.imu_noise.gyro_noise_density, number(n, key));
     else if (key == "acc_w")
-      o.imu_noise.accel_random_walk = number(n, key);
+      setVinsImuNoise(o, o.imu_noise.accel_random_walk, number(n, key));
     else if (key == "gyr_w")
-      o.imu_noise.gyro_random_walk = number(n, key);
+      setVinsImuNoise(o, o.imu_noise.gyro_random_walk, number(n, key));
     else if (key == "g_norm")
       o.gravity_m_s2 = number(n, key);
     else if (key == "estimate_extrinsic")
@@ -305,13 +349,14 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
 
 ConfigOverrides loadEstimatorConfig(const std::string& path, estimator::EstimatorOptions& options,
                                     vision::TrackerOptions& tracker,
-                                    legs::ContactOptions* contact) {
+                                    legs::ContactOptions* contact,
+                                    estimator::PipelineOptions* pipeline) {
   std::ifstream in(path);
   if (!in) throw ParseError(path, "cannot open file");
   std::string first;
   std::getline(in, first);
   if (first.rfind("%YAML", 0) == 0) return loadVins(path, options, tracker);
-  loadOurs(path, options, tracker, contact);
+  loadOurs(path, options, tracker, contact, pipeline);
   return {};
 }
 

@@ -2,7 +2,8 @@
 // Estimator and front-end configuration files (`walkvio run --config FILE`), in two formats:
 //  - ours (config/estimator.yaml documents every key with its default): sections `estimator`
 //    (EstimatorOptions, with sub-sections solver, keyframe, failure), `imu` (noise densities,
-//    overriding the dataset's imu0/sensor.yaml) and `tracker` (TrackerOptions);
+//    overriding the dataset's imu0/sensor.yaml), `tracker` (TrackerOptions), `legs` and
+//    `pipeline` (PipelineOptions: `threaded`);
 //  - VINS-Fusion's (OpenCV FileStorage, "%YAML:1.0" first line), so its users can start from
 //  theirs:
 //    max_cnt, min_dist, F_threshold, flow_back, equalize, max_solver_time, max_num_iterations,
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "walkvio/estimator/estimator_options.hpp"
+#include "walkvio/estimator/pipeline_options.hpp"
 #include "walkvio/legs/contact_detector.hpp"
 #include "walkvio/vision/tracker_options.hpp"
 
@@ -27,6 +29,7 @@ struct ConfigOverrides {
 
 ConfigOverrides loadEstimatorConfig(const std::string& path, estimator::EstimatorOptions& options,
                                     vision::TrackerOptions& tracker,
-                                    legs::ContactOptions* contact = nullptr);
+                                    legs::ContactOptions* contact = nullptr,
+                                    estimator::PipelineOptions* pipeline = nullptr);
 
 }  // namespace walkvio::io

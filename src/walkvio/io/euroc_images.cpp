@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <system_error>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
@@ -67,7 +68,8 @@ ImageList readEurocImageList(const std::string& cam_dir) {
     have_previous = true;
     previous = t_ns;
     const fs::path image = fs::path(cam_dir) / "data" / name;
-    if (fs::is_regular_file(image)) {
+    std::error_code ignored;  // a name the file system refuses (too long, ...) names no file
+    if (fs::is_regular_file(image, ignored)) {
       list.images.push_back({t_ns, image.string()});
     } else {
       list.missing.push_back(t_ns);

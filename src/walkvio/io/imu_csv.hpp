@@ -14,12 +14,18 @@ namespace walkvio::io {
 
 struct ImuReadReport {
   std::size_t skipped_non_finite = 0;    ///< rows with NaN/Inf values
-  std::size_t skipped_out_of_order = 0;  ///< rows not later than the previous one
+  std::size_t skipped_out_of_order = 0;  ///< rows out of stamp order (stamp_order.hpp)
+  std::size_t gaps = 0;                  ///< intervals longer than kImuGapFactor median intervals
 };
 
+/// An interval between kept samples longer than this many median intervals is warned about.
+constexpr double kImuGapFactor = 10.0;
+
 /// Reads the samples. A row with the wrong column count or a non-numeric field is an error naming
-/// file and line; rows with non-finite values or non-increasing stamps are skipped with a warning
-/// (the estimator must survive them) and counted in `report`.
+/// file and line; rows with non-finite values or stamps out of order are skipped with a warning
+/// (the estimator must survive them) and counted in `report`: a row not after the previous one is
+/// skipped, a lone row stamped ahead of the rows that follow it (e.g. +1000 s) is dropped
+/// (stamp_order.hpp). Gaps in the kept stamps are warned about (file, line after the gap, length).
 std::vector<ImuSample> readEurocImu(const std::string& csv_path, ImuReadReport* report = nullptr);
 
 /// The noise densities of a Kalibr/EuRoC imu sensor.yaml; nullopt if the file does not exist.

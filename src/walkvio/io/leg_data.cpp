@@ -11,7 +11,9 @@
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
+#include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
 
@@ -68,7 +70,7 @@ std::array<std::string, kNumLegs> readLegColumns(const YAML::Node& node, const s
   }
   if (!node.IsMap()) throw ConfigError(file, "legs", "expected a map or a list of 4 names");
   for (const auto& entry : node) {
-    const std::string leg = entry.first.as<std::string>();
+    const std::string leg = yamlKeyName(entry.first, file, "legs");
     const int l = legIndex(leg);
     if (l < 0) throw ConfigError(file, "legs." + leg, "unknown leg (expected LF, RF, LH, RH)");
     const YAML::Node value = entry.second;
@@ -146,13 +148,6 @@ std::map<std::string, std::size_t> columnIndex(const std::vector<std::string>& n
   return index;
 }
 
-bool isNonFiniteText(std::string field) {
-  std::transform(field.begin(), field.end(), field.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (!field.empty() && (field.front() == '+' || field.front() == '-')) field.erase(0, 1);
-  return field.rfind("nan", 0) == 0 || field == "inf" || field == "infinity";
-}
-
 /// Parses every value column of a row (columns 2..); false when one of them is NaN or Inf.
 bool parseValues(const TableRow& row, const std::string& file, std::vector<double>& values) {
   values.resize(row.fields.size() - 1);
@@ -163,26 +158,21 @@ bool parseValues(const TableRow& row, const std::string& file, std::vector<doubl
   return true;
 }
 
-/// Applies the skip rules shared by all three files; true when the row is kept.
-bool keepRow(bool finite, TimeNs t_ns, const TimeNs* previous_t_ns, const TableRow& row,
-             const std::string& file, TableReadCounts& counts) {
+/// Applies the skip rules shared by all three files (stamp order: stamp_order.hpp, which looks at
+/// `next`, the row after `row` if any) and appends the row to `kept` when it is kept.
+template <typename T>
+void keepRow(bool finite, const T& sample, const TableRow& row, const TableRow* next,
+             const std::string& file, std::vector<T>& kept, std::vector<std::size_t>& kept_lines,
+             TableReadCounts& counts) {
   if (!finite) {
     ++counts.skipped_non_finite;
     log::warn("{}:{}: non-finite value, row skipped", file, row.line);
-    return false;
+    return;
   }
-  if (previous_t_ns != nullptr && t_ns <= *previous_t_ns) {
-    ++counts.skipped_out_of_order;
-    log::warn("{}:{}: stamp not after the previous row, row skipped", file, row.line);
-    return false;
-  }
-  ++counts.rows_read;
-  return true;
-}
-
-template <typename T>
-const TimeNs* lastStamp(const std::vector<T>& samples) {
-  return samples.empty() ? nullptr : &samples.back().t_ns;
+  counts.skipped_out_of_order +=
+      appendInStampOrder(kept, kept_lines, sample, row.line, file,
+                         next != nullptr ? peekStamp(next->fields) : std::nullopt);
+  counts.rows_read = kept.size();
 }
 
 // ---- joint_states.csv --------------------------------------------------------------------------
@@ -244,7 +234,10 @@ std::vector<JointState> readJointStates(const std::string& file, const LegSensor
   std::vector<JointState> joints;
   joints.reserve(rows.size());
   std::vector<double> values;
-  for (const TableRow& row : rows) {
+  std::vector<std::size_t> kept_lines;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const TableRow& row = rows[i];
+    const TableRow* next = i + 1 < rows.size() ? &rows[i + 1] : nullptr;
     requireColumns(row, names.size() + 1, file);
     JointState s;
     s.t_ns = parseInt64(row.fields[0], file, row.line, 1);
@@ -261,18 +254,19 @@ std::vector<JointState> readJointStates(const std::string& file, const LegSensor
         }
       }
     }
-    if (!keepRow(finite, s.t_ns, lastStamp(joints), row, file, counts)) continue;
-    s.position_rad.resize(static_cast<Eigen::Index>(n));
-    for (std::size_t j = 0; j < n; ++j) {
-      s.position_rad[static_cast<Eigen::Index>(j)] = values[position_column[j] - 2];
-    }
-    if (!velocity_column.empty()) {
-      s.velocity_rad_s.resize(static_cast<Eigen::Index>(n));
+    if (finite) {
+      s.position_rad.resize(static_cast<Eigen::Index>(n));
       for (std::size_t j = 0; j < n; ++j) {
-        s.velocity_rad_s[static_cast<Eigen::Index>(j)] = values[velocity_column[j] - 2];
+        s.position_rad[static_cast<Eigen::Index>(j)] = values[position_column[j] - 2];
+      }
+      if (!velocity_column.empty()) {
+        s.velocity_rad_s.resize(static_cast<Eigen::Index>(n));
+        for (std::size_t j = 0; j < n; ++j) {
+          s.velocity_rad_s[static_cast<Eigen::Index>(j)] = values[velocity_column[j] - 2];
+        }
       }
     }
-    joints.push_back(std::move(s));
+    keepRow(finite, s, row, next, file, joints, kept_lines, counts);
   }
   return joints;
 }
@@ -319,7 +313,10 @@ std::vector<ContactState> readContacts(const std::string& file, const LegSensorI
   std::vector<ContactState> contacts;
   contacts.reserve(rows.size());
   std::vector<double> values;
-  for (const TableRow& row : rows) {
+  std::vector<std::size_t> kept_lines;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const TableRow& row = rows[i];
+    const TableRow* next = i + 1 < rows.size() ? &rows[i + 1] : nullptr;
     requireColumns(row, expected, file);
     ContactState s;
     s.t_ns = parseInt64(row.fields[0], file, row.line, 1);
@@ -336,8 +333,7 @@ std::vector<ContactState> readContacts(const std::string& file, const LegSensorI
         s.in_contact[static_cast<std::size_t>(l)] = flag == 1.0;
       }
     }
-    if (!keepRow(finite, s.t_ns, lastStamp(contacts), row, file, counts)) continue;
-    contacts.push_back(s);
+    keepRow(finite, s, row, next, file, contacts, kept_lines, counts);
   }
   return contacts;
 }
@@ -417,14 +413,16 @@ std::vector<FootForces> readFootForces(const std::string& file, const LegSensorI
   std::vector<FootForces> forces;
   forces.reserve(rows.size());
   std::vector<double> values;
-  for (const TableRow& row : rows) {
+  std::vector<std::size_t> kept_lines;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const TableRow& row = rows[i];
+    const TableRow* next = i + 1 < rows.size() ? &rows[i + 1] : nullptr;
     requireColumns(row, layout.expected_columns, file);
     FootForces f;
     f.t_ns = parseInt64(row.fields[0], file, row.line, 1);
     f.magnitude_only = layout.magnitude_only;
     const bool finite = parseValues(row, file, values);
-    if (!keepRow(finite, f.t_ns, lastStamp(forces), row, file, counts)) continue;
-    for (std::size_t l = 0; l < static_cast<std::size_t>(kNumLegs); ++l) {
+    for (std::size_t l = 0; l < static_cast<std::size_t>(kNumLegs) && finite; ++l) {
       Eigen::Vector3d& force = f.force_body_N[l];
       force.setZero();
       for (std::size_t a = 0; a < 3; ++a) {
@@ -432,7 +430,7 @@ std::vector<FootForces> readFootForces(const std::string& file, const LegSensorI
         if (c != 0) force[static_cast<Eigen::Index>(a)] = values[c - 2];
       }
     }
-    forces.push_back(f);
+    keepRow(finite, f, row, next, file, forces, kept_lines, counts);
   }
   return forces;
 }

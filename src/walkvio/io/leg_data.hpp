@@ -46,7 +46,8 @@ struct LegData {
 struct TableReadCounts {
   std::size_t rows_read = 0;             ///< rows kept
   std::size_t skipped_non_finite = 0;    ///< rows with a NaN or Inf value
-  std::size_t skipped_out_of_order = 0;  ///< rows whose stamp is not after the previous kept one
+  std::size_t skipped_out_of_order = 0;  ///< rows out of stamp order (stamp_order.hpp: a row not
+                                         ///< after the previous one, or a lone jump ahead)
 };
 
 struct LegReadReport {
@@ -72,7 +73,8 @@ LegSensorInfo readLegSensorInfo(const std::string& mav0_dir);
 /// other than 0/1, |joint position| > 2 pi (the message suggests degrees), an unknown foot_forces
 /// layout; ParseError/ConfigError naming sensor.yaml and the key for a malformed sensor.yaml;
 /// InvalidArgument for an empty joint_order. Rows with NaN/Inf values and rows whose stamp is not
-/// after the previous row are skipped with a warning and counted in `report`.
+/// after the previous row are skipped with a warning and counted in `report`; a lone row stamped
+/// ahead of the rows that follow it (e.g. +1000 s) is dropped instead (stamp_order.hpp).
 std::optional<LegData> readLegData(const std::string& mav0_dir,
                                    const std::vector<std::string>& joint_order,
                                    LegReadReport* report = nullptr);

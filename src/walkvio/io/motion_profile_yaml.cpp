@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
 namespace {
@@ -29,7 +30,7 @@ class RequiredMap {
     if (!node_.IsMap())
       throw ConfigError(file_, prefix_.empty() ? "<root>" : prefix_, "expected a map");
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = yamlKeyName(kv.first, file_, prefix_);
       if (keys_.count(key) == 0) {
         std::string valid;
         for (const auto& k : keys) valid += std::string(valid.empty() ? "" : ", ") + k;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
 namespace {
@@ -34,7 +35,7 @@ class Reader {
   void allowOnly(const YAML::Node& map, const std::string& prefix,
                  const std::set<std::string>& allowed) const {
     for (const auto& entry : map) {
-      const std::string name = entry.first.as<std::string>();
+      const std::string name = yamlKeyName(entry.first, file_, prefix);
       if (allowed.count(name) == 0) fail(join(prefix, name), "unknown key");
     }
   }

@@ -50,22 +50,35 @@ fs::path mav0Of(const std::string& dataset) {
   throw ParseError(dataset, "not a dataset folder (no mav0/ with imu0/ inside)");
 }
 
-/// The robot config: --robot, else config/robots/<leg0 robot_model>.yaml below data_dir.
-fs::path robotConfigPath(const RunRequest& request, const LegSensorInfo& sensor,
-                         const fs::path& mav0) {
-  if (!request.robot_config.empty()) return request.robot_config;
-  if (sensor.robot_model.empty()) {
-    throw ConfigError((mav0 / "leg0" / "sensor.yaml").string(), "robot_model",
-                      "missing: pass the robot config with --robot");
+/// leg0/ of a dataset folder: the robot config its sensor.yaml names, the data in that config's
+/// joint order.
+LegSource readFolderLegs(const SourceOptions& request, const fs::path& mav0) {
+  // The joint order comes from the robot config, which leg0/sensor.yaml names: read the sensor
+  // info first, then the data in the config's joint order.
+  const fs::path leg0 = mav0 / "leg0";
+  if (!fs::is_directory(leg0)) {
+    throw InvalidArgument(mav0.string() + ": leg data requested (mav0/leg0/), this dataset has none");
   }
-  const std::string model = fs::path(sensor.robot_model).stem().string();
-  const fs::path path = fs::path(request.data_dir) / "config" / "robots" / (model + ".yaml");
-  if (!fs::exists(path)) {
-    throw ConfigError((mav0 / "leg0" / "sensor.yaml").string(), "robot_model",
-                      "no robot config " + path.string() + " for '" + sensor.robot_model +
-                          "': pass one with --robot");
+  LegSensorInfo sensor = readLegSensorInfo(mav0.string());
+  LegSource legs;
+  legs.robot = loadRobotConfig(robotConfigPathFor(request.robot_config, sensor.robot_model,
+                                                  request.data_dir,
+                                                  (leg0 / "sensor.yaml").string()));
+  if (const auto T = readBodyTransform((mav0 / "body.yaml").string(), "T_body_base")) {
+    legs.robot.T_body_base = *T;
   }
-  return path;
+  auto data = readLegData(mav0.string(), legs.robot.joint_order);
+  if (!data) throw InvalidArgument(mav0.string() + ": no leg0 data");
+  legs.encoder_noise_rad = data->sensor.encoder_noise_rad;
+  legs.joints = std::move(data->joints);
+  legs.contacts = std::move(data->contacts);
+  legs.forces = std::move(data->forces);
+  legs.origin = leg0.string();
+  if (legs.contacts.empty() && legs.forces.empty()) {
+    throw InvalidArgument(leg0.string() + ": neither contacts.csv nor foot_forces.csv");
+  }
+  if (legs.joints.empty()) throw ParseError((leg0 / "joint_states.csv").string(), "no rows");
+  return legs;
 }
 
 /// Legs of a run: kinematics and the time-ordered joint and contact streams.
@@ -75,42 +88,23 @@ struct LegInputs {
   std::vector<ContactState> contacts;
 };
 
-LegInputs readLegInputs(const RunRequest& request, const fs::path& mav0,
-                        const legs::ContactOptions& contact_options,
-                        estimator::EstimatorOptions& options) {
-  // The joint order comes from the robot config, which leg0/sensor.yaml names: read the sensor
-  // info first, then the data in the config's joint order.
-  const fs::path leg0 = mav0 / "leg0";
-  if (!fs::is_directory(leg0)) {
-    throw InvalidArgument(mav0.string() + ": mode " + toString(request.mode) +
-                          " needs leg data (mav0/leg0/), this dataset has none");
-  }
-  LegSensorInfo sensor = readLegSensorInfo(mav0.string());
-  legs::RobotConfig robot = loadRobotConfig(robotConfigPath(request, sensor, mav0).string());
-  if (const auto T = readBodyTransform((mav0 / "body.yaml").string(), "T_body_base")) {
-    robot.T_body_base = *T;
-  }
-  auto data = readLegData(mav0.string(), robot.joint_order);
-  if (!data) throw InvalidArgument(mav0.string() + ": no leg0 data");
-  options.legs.encoder_noise_rad = data->sensor.encoder_noise_rad && *data->sensor.encoder_noise_rad > 0.0
-                                       ? *data->sensor.encoder_noise_rad
-                                       : robot.encoder_noise_rad;
+LegInputs legInputs(const LegSource& source, const legs::ContactOptions& contact_options) {
   LegInputs inputs;
-  inputs.kinematics = std::make_shared<const legs::LegKinematics>(robot);
-  inputs.joints = std::move(data->joints);
-  if (contact_options.source == legs::ContactSource::kFlags && !data->contacts.empty()) {
-    inputs.contacts = std::move(data->contacts);
-  } else if (!data->forces.empty()) {
+  inputs.kinematics = std::make_shared<const legs::LegKinematics>(source.robot);
+  inputs.joints = source.joints;
+  if (contact_options.source == legs::ContactSource::kFlags && !source.contacts.empty()) {
+    inputs.contacts = source.contacts;
+  } else if (!source.forces.empty()) {
     legs::ContactOptions o = contact_options;
     if (o.source == legs::ContactSource::kFlags) {
-      log::info("{}: no contact flags, contact from foot forces", leg0.string());
+      log::info("{}: no contact flags, contact from foot forces", source.origin);
       o.source = legs::ContactSource::kForce;
     }
-    inputs.contacts = legs::detectContacts(data->forces, o);
+    inputs.contacts = legs::detectContacts(source.forces, o);
   } else {
-    throw InvalidArgument(leg0.string() + ": neither contacts.csv nor foot_forces.csv");
+    throw InvalidArgument(source.origin + ": no foot forces to detect contacts from");
   }
-  if (inputs.joints.empty()) throw ParseError((leg0 / "joint_states.csv").string(), "no rows");
+  if (inputs.joints.empty()) throw InvalidArgument(source.origin + ": no joint states");
   return inputs;
 }
 
@@ -120,75 +114,139 @@ void configureMode(RunMode mode, estimator::EstimatorOptions& options) {
   options.use_vision = mode != RunMode::kLegInertial;
 }
 
-/// The IMU noise of the dataset unless it is missing or zero (noise-free simulations).
-void applyImuNoise(const fs::path& mav0, estimator::EstimatorOptions& options) {
-  const auto noise = readEurocImuNoise((mav0 / "imu0" / "sensor.yaml").string());
-  if (!noise) return;
-  if (!(noise->accel_noise_density > 0.0) || !(noise->gyro_noise_density > 0.0) ||
-      !(noise->accel_random_walk > 0.0) || !(noise->gyro_random_walk > 0.0)) {
-    log::warn("{}: zero IMU noise densities; using the defaults instead",
-              (mav0 / "imu0" / "sensor.yaml").string());
+/// The IMU noise of the data unless it is missing or zero (noise-free simulations).
+void applyImuNoise(const MeasurementSource& source, estimator::EstimatorOptions& options) {
+  if (!source.imu_noise) return;
+  const imu::ImuNoise& noise = *source.imu_noise;
+  if (!(noise.accel_noise_density > 0.0) || !(noise.gyro_noise_density > 0.0) ||
+      !(noise.accel_random_walk > 0.0) || !(noise.gyro_random_walk > 0.0)) {
+    log::warn("{}: zero IMU noise densities; using the defaults instead", source.imu_noise_origin);
     return;
   }
-  options.imu_noise = *noise;
+  options.imu_noise = noise;
 }
 
 }  // namespace
 
-RunOutput runDataset(const RunRequest& request) {
-  const fs::path mav0 = mav0Of(request.dataset);
-  const bool has_cameras = fs::exists(mav0 / "cam0" / "data.csv");
-  const bool use_cameras = has_cameras && request.mode != RunMode::kLegInertial;
-  if (!has_cameras && request.mode != RunMode::kLegInertial) {
-    throw InvalidArgument(mav0.string() + ": no cameras (mav0/cam0/data.csv); mode " +
-                          toString(request.mode) + " needs them (use --mode leg-inertial)");
+std::string robotConfigPathFor(const std::string& explicit_path, const std::string& robot_model,
+                               const std::string& data_dir, const std::string& origin) {
+  if (!explicit_path.empty()) return explicit_path;
+  if (robot_model.empty()) {
+    throw ConfigError(origin, "robot_model", "missing: pass the robot config with --robot");
   }
-  estimator::EstimatorOptions options;
-  vision::TrackerOptions tracker_options;
-  legs::ContactOptions contact_options;
-  std::optional<vision::CameraCalibration> cal0, cal1;
-  if (use_cameras) {
-    cal0 = readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string());
-    cal1 = readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string());
-    if (!cal0->T_body_cam) throw ConfigError((mav0 / "cam0" / "sensor.yaml").string(), "T_BS", "missing");
-    if (!cal1->T_body_cam) throw ConfigError((mav0 / "cam1" / "sensor.yaml").string(), "T_BS", "missing");
-    options.T_body_cam0 = *cal0->T_body_cam;
-    options.T_body_cam1 = *cal1->T_body_cam;
-    options.focal_length_px = cal0->intrinsics.fx;
+  const std::string model = fs::path(robot_model).stem().string();
+  const fs::path path = fs::path(data_dir) / "config" / "robots" / (model + ".yaml");
+  if (!fs::exists(path)) {
+    throw ConfigError(origin, "robot_model",
+                      "no robot config " + path.string() + " for '" + robot_model +
+                          "': pass one with --robot");
   }
-  applyImuNoise(mav0, options);
+  return path.string();
+}
+
+MeasurementSource readDatasetFolder(const std::string& dataset, const SourceOptions& options) {
+  const fs::path mav0 = mav0Of(dataset);
+  MeasurementSource source;
+  source.name = mav0.string();
+  if (options.cameras) {
+    if (!fs::exists(mav0 / "cam0" / "data.csv")) {
+      throw InvalidArgument(mav0.string() + ": cameras requested, none (mav0/cam0/data.csv)");
+    }
+    StereoCalibration rig{readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string()),
+                          readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string())};
+    if (!rig.cam0.T_body_cam) throw ConfigError((mav0 / "cam0" / "sensor.yaml").string(), "T_BS", "missing");
+    if (!rig.cam1.T_body_cam) throw ConfigError((mav0 / "cam1" / "sensor.yaml").string(), "T_BS", "missing");
+    source.cameras = std::move(rig);
+  }
+  source.imu_noise_origin = (mav0 / "imu0" / "sensor.yaml").string();
+  source.imu_noise = readEurocImuNoise(source.imu_noise_origin);
+  source.imu_origin = (mav0 / "imu0" / "data.csv").string();
+  source.imu = readEurocImu(source.imu_origin);
+  if (source.imu.empty()) throw ParseError(source.imu_origin, "no IMU samples");
+  if (options.legs) source.legs = readFolderLegs(options, mav0);
+  if (options.cameras) {
+    auto images = std::make_shared<const StereoImageList>(readEurocStereoImages(mav0.string()));
+    source.frames_origin = (mav0 / "cam0").string();
+    if (images->frames.empty()) throw ParseError(source.frames_origin, "no stereo images");
+    for (const auto& f : images->frames) source.frame_stamps.push_back(f.t_ns);
+    source.load_frame = [images](std::size_t k) {
+      const StereoImageEntry& frame = images->frames[k];
+      StereoPair pair{cv::imread(frame.left_path, cv::IMREAD_GRAYSCALE),
+                      cv::imread(frame.right_path, cv::IMREAD_GRAYSCALE)};
+      if (pair.first.empty()) log::warn("{}: cannot read image", frame.left_path);
+      if (pair.second.empty() && !frame.right_path.empty()) {
+        log::warn("{}: cannot read image (frame used as mono)", frame.right_path);
+      }
+      return pair;
+    };
+  }
+  return source;
+}
+
+RunSetup runSetup(const MeasurementSource& source, const RunRequest& request) {
+  RunSetup setup;
+  estimator::EstimatorOptions& options = setup.options;
+  if (source.cameras && request.mode != RunMode::kLegInertial) {
+    options.T_body_cam0 = *source.cameras->cam0.T_body_cam;
+    options.T_body_cam1 = *source.cameras->cam1.T_body_cam;
+    options.focal_length_px = source.cameras->cam0.intrinsics.fx;
+  }
+  applyImuNoise(source, options);
   if (!request.config.empty()) {
-    const ConfigOverrides overrides =
-        loadEstimatorConfig(request.config, options, tracker_options, &contact_options);
+    const ConfigOverrides overrides = loadEstimatorConfig(request.config, options,
+                                                          setup.tracker_options,
+                                                          &setup.contact_options,
+                                                          &setup.pipeline_options);
     if (overrides.T_body_cam0 || overrides.T_body_cam1) {
       log::info("{}: camera extrinsics taken from the config, not the dataset", request.config);
     }
   }
   configureMode(request.mode, options);
+  if (request.threaded) setup.pipeline_options.threaded = true;
+  if (usesLegs(request.mode) && source.legs) {
+    const LegSource& legs = *source.legs;
+    options.legs.encoder_noise_rad = legs.encoder_noise_rad && *legs.encoder_noise_rad > 0.0
+                                         ? *legs.encoder_noise_rad
+                                         : legs.robot.encoder_noise_rad;
+  }
+  return setup;
+}
 
-  const std::vector<ImuSample> imu = readEurocImu((mav0 / "imu0" / "data.csv").string());
-  if (imu.empty()) throw ParseError((mav0 / "imu0" / "data.csv").string(), "no IMU samples");
+RunOutput runMeasurements(const MeasurementSource& source, const RunRequest& request) {
+  const bool use_cameras = source.cameras.has_value() && request.mode != RunMode::kLegInertial;
+  if (!source.cameras && request.mode != RunMode::kLegInertial) {
+    throw InvalidArgument(source.name + ": no cameras; mode " + toString(request.mode) +
+                          " needs them (use --mode leg-inertial)");
+  }
+  if (usesLegs(request.mode) && !source.legs) {
+    throw InvalidArgument(source.name + ": mode " + toString(request.mode) +
+                          " needs leg data, this source has none");
+  }
+  const RunSetup setup = runSetup(source, request);
+  const estimator::EstimatorOptions& options = setup.options;
+  const std::vector<ImuSample>& imu = source.imu;
+  if (imu.empty()) throw InvalidArgument(source.imu_origin + ": no IMU samples");
   LegInputs legs_in;
-  if (usesLegs(request.mode)) legs_in = readLegInputs(request, mav0, contact_options, options);
+  if (usesLegs(request.mode)) legs_in = legInputs(*source.legs, setup.contact_options);
 
   std::unique_ptr<estimator::VioPipeline> pipeline;
-  StereoImageList images;
   std::vector<TimeNs> frame_stamps;
   if (use_cameras) {
-    images = readEurocStereoImages(mav0.string());
-    if (images.frames.empty()) throw ParseError((mav0 / "cam0").string(), "no stereo images");
-    for (const auto& f : images.frames) frame_stamps.push_back(f.t_ns);
+    frame_stamps = source.frame_stamps;
+    if (frame_stamps.empty() || !source.load_frame) {
+      throw InvalidArgument(source.frames_origin + ": no stereo images");
+    }
     pipeline = std::make_unique<estimator::VioPipeline>(
-        options, tracker_options, vision::CameraModel(cal0->intrinsics),
-        vision::CameraModel(cal1->intrinsics));
+        options, setup.tracker_options, vision::CameraModel(source.cameras->cam0.intrinsics),
+        vision::CameraModel(source.cameras->cam1.intrinsics), setup.pipeline_options);
   } else {
     // leg-inertial: window frames on a fixed clock over the IMU's time span.
     const TimeNs period = secondsToNs(1.0 / options.legs.frame_rate_hz);
     for (TimeNs t = imu.front().t_ns + period; t <= imu.back().t_ns; t += period) {
       frame_stamps.push_back(t);
     }
-    if (frame_stamps.empty()) throw ParseError((mav0 / "imu0" / "data.csv").string(), "too short");
-    pipeline = std::make_unique<estimator::VioPipeline>(options);
+    if (frame_stamps.empty()) throw ParseError(source.imu_origin, "too short");
+    pipeline = std::make_unique<estimator::VioPipeline>(options, setup.pipeline_options);
   }
   if (legs_in.kinematics) pipeline->setLegKinematics(legs_in.kinematics);
 
@@ -228,11 +286,8 @@ RunOutput runDataset(const RunRequest& request) {
     const TimeNs t = frame_stamps[f];
     feedUntil(t);
     if (use_cameras) {
-      const StereoImageEntry& frame = images.frames[f];
-      const cv::Mat left = cv::imread(frame.left_path, cv::IMREAD_GRAYSCALE);
-      const cv::Mat right = cv::imread(frame.right_path, cv::IMREAD_GRAYSCALE);
-      if (left.empty()) log::warn("{}: cannot read image", frame.left_path);
-      pipeline->addStereo(t, left, right);
+      const StereoPair pair = source.load_frame(f);
+      pipeline->addStereo(t, pair.first, pair.second);
     } else {
       pipeline->addBlindFrame(t);
     }
@@ -247,6 +302,25 @@ RunOutput runDataset(const RunRequest& request) {
   output.wall_s = wall_time.elapsedS();
   output.data_s = nsToSeconds(t_last - t_start);
   return output;
+}
+
+RunOutput runDataset(const RunRequest& request) {
+  const fs::path mav0 = mav0Of(request.dataset);
+  const bool has_cameras = fs::exists(mav0 / "cam0" / "data.csv");
+  if (!has_cameras && request.mode != RunMode::kLegInertial) {
+    throw InvalidArgument(mav0.string() + ": no cameras (mav0/cam0/data.csv); mode " +
+                          toString(request.mode) + " needs them (use --mode leg-inertial)");
+  }
+  if (usesLegs(request.mode) && !fs::is_directory(mav0 / "leg0")) {
+    throw InvalidArgument(mav0.string() + ": mode " + toString(request.mode) +
+                          " needs leg data (mav0/leg0/), this dataset has none");
+  }
+  SourceOptions options;
+  options.cameras = has_cameras && request.mode != RunMode::kLegInertial;
+  options.legs = usesLegs(request.mode);
+  options.robot_config = request.robot_config;
+  options.data_dir = request.data_dir;
+  return runMeasurements(readDatasetFolder(request.dataset, options), request);
 }
 
 }  // namespace walkvio::io

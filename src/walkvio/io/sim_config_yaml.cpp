@@ -9,6 +9,7 @@
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
+#include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
 namespace {
@@ -61,7 +62,7 @@ class MapReader {
   void finish() const {
     if (!node_.IsDefined() || !node_.IsMap()) return;
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = yamlKeyName(kv.first, file_, prefix_);
       if (read_.count(key) == 0) throw ConfigError(file_, full(key.c_str()), "unknown key");
     }
   }

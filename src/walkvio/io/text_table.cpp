@@ -1,5 +1,7 @@
 #include "walkvio/io/text_table.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -97,6 +99,9 @@ double parseDouble(const std::string& field, const std::string& file, std::size_
   const char* end = field.data() + field.size();
   if (begin != end && *begin == '+') ++begin;  // from_chars rejects a leading '+'
   const auto result = std::from_chars(begin, end, value);
+  if (result.ec == std::errc::result_out_of_range && result.ptr == end) {
+    throw ParseError(file, line, describe(column, field) + " is out of range");
+  }
   if (field.empty() || result.ec != std::errc() || result.ptr != end) {
     throw ParseError(file, line, describe(column, field) + " is not a number");
   }
@@ -124,6 +129,14 @@ TimeNs parseSecondsField(const std::string& field, const std::string& file, std:
     throw ParseError(file, line, describe(column, field) + " is not a time in seconds");
   }
   return *t_ns;
+}
+
+bool isNonFiniteText(std::string_view field) {
+  std::string lower(field);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!lower.empty() && (lower.front() == '+' || lower.front() == '-')) lower.erase(0, 1);
+  return lower.rfind("nan", 0) == 0 || lower == "inf" || lower == "infinity";
 }
 
 void requireColumns(const TableRow& row, std::size_t expected, const std::string& file) {

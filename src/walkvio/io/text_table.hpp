@@ -37,6 +37,10 @@ std::int64_t parseInt64(const std::string& field, const std::string& file, std::
 TimeNs parseSecondsField(const std::string& field, const std::string& file, std::size_t line,
                          std::size_t column);
 
+/// True for the spellings of NaN and Inf a CSV writer produces ("nan", "-nan", "nan(0x1)", "inf",
+/// "-Inf", "+infinity", ... in any case): such a row is skipped by the readers, not an error.
+bool isNonFiniteText(std::string_view field);
+
 /// Throws ParseError unless row has exactly `expected` fields.
 void requireColumns(const TableRow& row, std::size_t expected, const std::string& file);
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/log.hpp"
 #include "walkvio/vision/image_input.hpp"
 #include "walkvio/vision/outlier_rejection.hpp"
 #include "walkvio/vision/stereo_geometry.hpp"
@@ -241,6 +242,10 @@ FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv
   }
   if (isStereo() && options_.stereo_track) {
     frame.right_status = checkImage(right, right_camera_->width(), right_camera_->height());
+    if (frame.right_status != FrameStatus::kOk) {
+      log::warn("frame at {} ns: right image not used ({}), no stereo matches", t_ns,
+                toString(frame.right_status));
+    }
   }
 
   const cv::Mat gray = prepare(left, left_buffer_);

@@ -56,6 +56,71 @@ void applyLoss(const ceres::LossFunction& loss, Eigen::VectorXd& r,
   r *= residual_scale;
 }
 
+/// H, b of the kept blocks after eliminating the first m (dropped) tangent coordinates.
+struct SchurComplement {
+  Eigen::MatrixXd H;
+  Eigen::VectorXd b;
+};
+
+/// The Schur complement H_kk - H_km H_mm^+ H_mk, b_k - H_km H_mm^+ b_m, in two steps:
+///  1. dropped 1-dim blocks that share no factor with another dropped 1-dim block (the inverse
+///     depths of the landmarks anchored in the dropped frame) have a diagonal H_mm part and are
+///     eliminated one by one, H <- H - H_:l H_l: / H_ll over H_:l's nonzeros (O(nnz^2) each);
+///  2. the rest of the dropped block (the frame's pose and speed/biases: a few dimensions) with
+///     an eigen-decomposition pseudo-inverse (eigenvalues below the threshold carry nothing).
+/// A 1-dim block with H_ll below the threshold carries no information and is just removed.
+SchurComplement eliminate(Eigen::MatrixXd& H, Eigen::VectorXd& g, int m, double threshold) {
+  const int n = static_cast<int>(H.rows());
+  std::vector<bool> scalar(static_cast<std::size_t>(m), true);
+  // A coordinate of a multi-dim block couples with its block neighbours: only scalar blocks whose
+  // off-diagonal entries to every other dropped coordinate vanish are eliminated in step 1.
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m && scalar[static_cast<std::size_t>(a)]; ++b) {
+      if (b != a && H(a, b) != 0.0) scalar[static_cast<std::size_t>(a)] = false;
+    }
+  }
+  std::vector<int> nonzero;
+  for (int l = 0; l < m; ++l) {
+    if (!scalar[static_cast<std::size_t>(l)]) continue;
+    const double h = H(l, l);
+    if (!(h > threshold)) continue;
+    nonzero.clear();
+    for (int i = 0; i < n; ++i) {  // other scalars have H(i, l) = 0: kept and step-2 blocks
+      if (i != l && H(i, l) != 0.0) nonzero.push_back(i);
+    }
+    for (const int i : nonzero) {
+      const double f = H(i, l) / h;
+      g(i) -= f * g(l);
+      for (const int j : nonzero) H(i, j) -= f * H(l, j);
+    }
+  }
+  std::vector<int> rest;  // dropped coordinates of step 2
+  for (int a = 0; a < m; ++a) {
+    if (!scalar[static_cast<std::size_t>(a)]) rest.push_back(a);
+  }
+  const int k = n - m;
+  SchurComplement out{H.bottomRightCorner(k, k), g.tail(k)};
+  if (rest.empty()) return out;
+  const int d = static_cast<int>(rest.size());
+  Eigen::MatrixXd Hmm(d, d), Hkm(k, d);
+  Eigen::VectorXd gm(d);
+  for (int a = 0; a < d; ++a) {
+    gm(a) = g(rest[static_cast<std::size_t>(a)]);
+    Hkm.col(a) = H.col(rest[static_cast<std::size_t>(a)]).tail(k);
+    for (int b = 0; b < d; ++b) {
+      Hmm(a, b) = H(rest[static_cast<std::size_t>(a)], rest[static_cast<std::size_t>(b)]);
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Hmm + Hmm.transpose()));
+  const Eigen::VectorXd ev = es.eigenvalues();
+  const Eigen::VectorXd ev_inv = (ev.array() > threshold).select(ev.array().inverse(), 0.0);
+  const Eigen::MatrixXd Hmm_inv = es.eigenvectors() * ev_inv.asDiagonal() * es.eigenvectors().transpose();
+  const Eigen::MatrixXd HkmHinv = Hkm * Hmm_inv;
+  out.H.noalias() -= HkmHinv * Hkm.transpose();
+  out.b.noalias() -= HkmHinv * gm;
+  return out;
+}
+
 }  // namespace
 
 std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_threshold) const {
@@ -97,65 +162,68 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
   const int n = m + k;
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+  // Per-term buffers, reused: a window has thousands of terms.
+  Eigen::VectorXd r;
+  std::vector<RowMajorMatrix> J_ambient;
+  std::vector<double*> J_ptrs;
+  std::vector<Eigen::MatrixXd> J_tangent;
+  std::vector<const BlockInfo*> term_info;
   for (const MarginalizationTerm& term : terms_) {
     const int rows = term.cost->num_residuals();
     const auto& sizes = term.cost->parameter_block_sizes();
-    Eigen::VectorXd r(rows);
-    std::vector<RowMajorMatrix> J_ambient;
-    std::vector<double*> J_ptrs;
-    for (const int size : sizes) J_ambient.emplace_back(rows, size);
-    for (auto& J : J_ambient) J_ptrs.push_back(J.data());
+    r.resize(rows);
+    J_ambient.resize(sizes.size());
+    J_ptrs.resize(sizes.size());
+    J_tangent.resize(sizes.size());
+    term_info.resize(sizes.size());
+    for (std::size_t b = 0; b < sizes.size(); ++b) {
+      J_ambient[b].resize(rows, sizes[b]);
+      J_ptrs[b] = J_ambient[b].data();
+      term_info[b] = &blocks.at(term.parameter_blocks[b]);
+    }
     if (!term.cost->Evaluate(term.parameter_blocks.data(), r.data(), J_ptrs.data())) {
       return std::nullopt;
     }
-    std::vector<Eigen::MatrixXd> J_tangent;
     for (std::size_t b = 0; b < sizes.size(); ++b) {
-      const BlockInfo& info = blocks[term.parameter_blocks[b]];
-      if (info.kind == BlockKind::kPose) {
+      if (term_info[b]->kind == BlockKind::kPose) {
         Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus;
         PoseManifold().PlusJacobian(term.parameter_blocks[b], plus.data());
-        J_tangent.emplace_back(J_ambient[b] * plus);
+        J_tangent[b].noalias() = J_ambient[b] * plus;
       } else {
-        J_tangent.emplace_back(J_ambient[b]);
+        J_tangent[b] = J_ambient[b];
       }
     }
     if (term.loss) applyLoss(*term.loss, r, J_tangent);
     for (std::size_t a = 0; a < sizes.size(); ++a) {
-      const BlockInfo& ia = blocks[term.parameter_blocks[a]];
-      g.segment(ia.offset, ia.tangent) += J_tangent[a].transpose() * r;
+      const BlockInfo& ia = *term_info[a];
+      g.segment(ia.offset, ia.tangent).noalias() += J_tangent[a].transpose() * r;
       for (std::size_t c = 0; c < sizes.size(); ++c) {
-        const BlockInfo& ic = blocks[term.parameter_blocks[c]];
-        H.block(ia.offset, ic.offset, ia.tangent, ic.tangent) +=
+        const BlockInfo& ic = *term_info[c];
+        H.block(ia.offset, ic.offset, ia.tangent, ic.tangent).noalias() +=
             J_tangent[a].transpose() * J_tangent[c];
       }
     }
   }
+  const SchurComplement schur = eliminate(H, g, m, eigenvalue_threshold);
+  const Eigen::MatrixXd& H_star = schur.H;
+  const Eigen::VectorXd& b_star = schur.b;
 
-  // Schur complement with a pseudo-inverse of the (symmetrized) dropped block.
-  Eigen::MatrixXd H_star = H.bottomRightCorner(k, k);
-  Eigen::VectorXd b_star = g.tail(k);
-  if (m > 0) {
-    const Eigen::MatrixXd Hmm = 0.5 * (H.topLeftCorner(m, m) + H.topLeftCorner(m, m).transpose());
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Hmm);
-    const Eigen::VectorXd ev = es.eigenvalues();
-    const Eigen::VectorXd ev_inv =
-        (ev.array() > eigenvalue_threshold).select(ev.array().inverse(), 0.0);
-    const Eigen::MatrixXd Hmm_inv =
-        es.eigenvectors() * ev_inv.asDiagonal() * es.eigenvectors().transpose();
-    const Eigen::MatrixXd Hkm = H.bottomLeftCorner(k, m);
-    H_star -= Hkm * Hmm_inv * Hkm.transpose();
-    b_star -= Hkm * Hmm_inv * g.head(m);
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (H_star + H_star.transpose()));
-  const Eigen::VectorXd S = es.eigenvalues();
-  const Eigen::VectorXd S_keep = (S.array() > eigenvalue_threshold).select(S, 0.0);
-  const Eigen::VectorXd S_sqrt = S_keep.cwiseSqrt();
-  const Eigen::VectorXd S_inv_sqrt =
-      (S.array() > eigenvalue_threshold).select(S_keep.cwiseSqrt().cwiseInverse(), 0.0);
+  // H* = P^T L D L^T P (LDLT with pivoting, which copes with the semi-definite H*: the gauge
+  // directions have no information) gives J = D^(1/2) L^T P and r0 = D^(-1/2) L^-1 P b*, so that
+  // J^T J = H* and J^T r0 = b*. Pivots below the threshold give zero rows.
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(0.5 * (H_star + H_star.transpose()));
+  const Eigen::VectorXd D = ldlt.vectorD();
+  const Eigen::VectorXd D_sqrt = (D.array() > eigenvalue_threshold).select(D.cwiseMax(0.0).cwiseSqrt(), 0.0);
+  const Eigen::VectorXd D_inv_sqrt =
+      (D.array() > eigenvalue_threshold).select(D.cwiseMax(eigenvalue_threshold).cwiseSqrt().cwiseInverse(), 0.0);
+  const Eigen::PermutationMatrix<Eigen::Dynamic> P(ldlt.transpositionsP());
+  const Eigen::MatrixXd L = ldlt.matrixL();
+  const Eigen::VectorXd Pb = P * b_star;
+  const Eigen::VectorXd Linv_Pb = L.triangularView<Eigen::UnitLower>().solve(Pb);
 
   MarginalizationPrior prior;
-  prior.jacobian = S_sqrt.asDiagonal() * es.eigenvectors().transpose();
-  prior.residual = S_inv_sqrt.asDiagonal() * es.eigenvectors().transpose() * b_star;
+  prior.jacobian = D_sqrt.asDiagonal() * (L.transpose() * P);
+  prior.residual = D_inv_sqrt.asDiagonal() * Linv_Pb;
   for (const double* address : order) {
     const BlockInfo& info = blocks[address];
     if (info.drop) continue;

@@ -1,0 +1,14 @@
+<!-- walk-vio on a Cerberus-style Unitree A1 log (docs/ros.md). Needs ROS_PACKAGE_PATH=<build>/ros_package.
+     roslaunch walkvio walkvio_cerberus_a1.launch [ros_config:=FILE] [config:=FILE] [mode:=walk-vio] -->
+<launch>
+  <arg name="ros_config" default="$(find walkvio)/config/cerberus_a1.yaml"/>
+  <arg name="config" default=""/>
+  <arg name="mode" default="walk-vio"/>
+  <arg name="robot" default=""/>
+  <node pkg="walkvio" type="walkvio_node" name="walkvio" output="screen" required="true">
+    <param name="ros_config" value="$(arg ros_config)"/>
+    <param name="config" value="$(arg config)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="robot" value="$(arg robot)"/>
+  </node>
+</launch>

@@ -1,0 +1,5 @@
+%YAML:1.0
+body_T_cam0: !!opencv-matrix
+   rows: 4
+   cols: 4
+   dt: d

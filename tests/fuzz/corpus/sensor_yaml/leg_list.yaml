@@ -1,0 +1,2 @@
+legs: [FL, FR, RL, RR]
+robot_model: anymal_c
