@@ -48,6 +48,10 @@ TEST(EstimatorConfig, ShippedFileHoldsTheDefaults) {
   EXPECT_EQ(o.legs.foot_sigma_m, ld.foot_sigma_m);
   EXPECT_EQ(o.legs.gate_chi2, ld.gate_chi2);
   EXPECT_EQ(o.legs.loss, ld.loss);
+  EXPECT_EQ(o.legs.loss_scale, ld.loss_scale);
+  EXPECT_EQ(o.accel_noise_inflation, d.accel_noise_inflation);
+  EXPECT_EQ(o.gyro_noise_inflation, d.gyro_noise_inflation);
+  EXPECT_EQ(o.max_td_change_s, d.max_td_change_s);
   EXPECT_EQ(o.legs.adaptive_weight.form, ld.adaptive_weight.form);
   EXPECT_EQ(o.legs.adaptive_weight.lambda_ref_px2, ld.adaptive_weight.lambda_ref_px2);
   EXPECT_EQ(o.legs.adaptive_weight.gamma_max, ld.adaptive_weight.gamma_max);
@@ -109,6 +113,22 @@ TEST(EstimatorConfig, UnknownAndIllTypedKeysNameTheKey) {
   expectConfigError(writeConfig("range.yaml", "estimator:\n  window_size: 1\n"),
                     "estimator.window_size");
   expectConfigError(writeConfig("map.yaml", "tracker: 3\n"), "tracker");
+  expectConfigError(writeConfig("infl.yaml", "imu:\n  accel_noise_inflation: 0\n"),
+                    "imu.accel_noise_inflation");
+  expectConfigError(writeConfig("infl_nan.yaml", "imu:\n  gyro_noise_inflation: .nan\n"),
+                    "imu.gyro_noise_inflation");
+}
+
+TEST(EstimatorConfig, ReadsTheImuNoiseInflationAndTheTdBound) {
+  estimator::EstimatorOptions o;
+  vision::TrackerOptions t;
+  loadEstimatorConfig(writeConfig("imu_infl.yaml",
+                                  "estimator:\n  max_td_change_s: 0.01\n"
+                                  "imu:\n  accel_noise_inflation: 4.0\n  gyro_noise_inflation: 2.0\n"),
+                      o, t);
+  EXPECT_EQ(o.accel_noise_inflation, 4.0);
+  EXPECT_EQ(o.gyro_noise_inflation, 2.0);
+  EXPECT_EQ(o.max_td_change_s, 0.01);
 }
 
 TEST(EstimatorConfig, ReadsVinsFusionFiles) {
@@ -131,6 +151,9 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
   EXPECT_EQ(t.min_dist, 25);
   EXPECT_EQ(t.F_threshold, 1.5);
   EXPECT_EQ(o.imu_noise.accel_noise_density, 0.08);
+  // VINS-Fusion's densities are already inflated: ours is switched off.
+  EXPECT_EQ(o.accel_noise_inflation, 1.0);
+  EXPECT_EQ(o.gyro_noise_inflation, 1.0);
   EXPECT_EQ(o.gravity_m_s2, 9.805);
   EXPECT_TRUE(o.estimate_td);
   EXPECT_EQ(o.td_s, 0.002);
@@ -152,6 +175,13 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
                                 "   dt: d\n   data: [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n"),
                     "body_T_cam1");
   expectConfigError(writeConfig("vins_nan.yaml", "%YAML:1.0\ntd: .nan\n"), "td");
+  // Found by fuzzing: OpenCV threw cv::Exception while the root (a sequence) was walked.
+  estimator::EstimatorOptions o2;
+  vision::TrackerOptions t2;
+  const std::string seq = writeConfig(
+      "vins_seq.yaml", std::string("%YAML:1.0t\xf2\xff\xff\xff\n-   a: [1, 0, 0, 0.1, 0, 1, 0, 0, 0, 0, 1, "
+                                   "0, 0, 0, 0, 1]\n"));
+  EXPECT_THROW(loadEstimatorConfig(seq, o2, t2), ParseError);
 }
 
 }  // namespace

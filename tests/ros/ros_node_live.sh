@@ -48,8 +48,9 @@ record=$!
 pids+=($record)
 wait_for 20 bash -c "rostopic info /walkvio/odometry 2> /dev/null | grep -q record" || fail "rosbag record did not subscribe"
 
-# Half speed leaves the estimator time on a loaded 2-core machine; the node orders by stamp.
-timeout 60 rosbag play -q -r 0.5 "$dir/seq.bag" --topics /cam0/image_raw /cam1/image_raw /imu0 \
+# Quarter speed leaves the estimator time on a loaded 2-core machine (at half speed the test
+# failed once while a build shared the machine); the node orders by stamp.
+timeout 90 rosbag play -q -r 0.25 "$dir/seq.bag" --topics /cam0/image_raw /cam1/image_raw /imu0 \
   /joint_states /foot_forces /contacts > "$dir/play.log" 2>&1 || fail "rosbag play"
 sleep 3
 kill -INT "$record"

@@ -255,8 +255,8 @@ void setVinsImuNoise(estimator::EstimatorOptions& o, double& density, double val
   o.gyro_noise_inflation = 1.0;
 }
 
-ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
-                         vision::TrackerOptions& t) {
+ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptions& o,
+                              vision::TrackerOptions& t) {
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
@@ -343,6 +343,17 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
     }
   }
   return overrides;
+}
+
+/// OpenCV's FileStorage may also throw while its nodes are walked (found by fuzzing: a root that
+/// is a sequence); that is a malformed file, not a crash.
+ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
+                         vision::TrackerOptions& t) {
+  try {
+    return readVinsNodes(path, o, t);
+  } catch (const cv::Exception& e) {
+    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <utility>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/robot_config_yaml.hpp"
@@ -14,6 +15,14 @@ namespace walkvio::ros {
 namespace fs = std::filesystem;
 
 namespace {
+
+/// The topics section's keys and the fields they fill (read and written in this order).
+constexpr std::pair<const char*, std::string RosTopics::*> kTopicKeys[] = {
+    {"cam0", &RosTopics::cam0},           {"cam1", &RosTopics::cam1},
+    {"cam0_info", &RosTopics::cam0_info}, {"cam1_info", &RosTopics::cam1_info},
+    {"imu", &RosTopics::imu},             {"joints", &RosTopics::joints},
+    {"foot_forces", &RosTopics::foot_forces}, {"contacts", &RosTopics::contacts},
+    {"ground_truth", &RosTopics::ground_truth}};
 
 class Reader {
  public:
@@ -98,21 +107,12 @@ RosConfig loadRosConfig(const std::string& path) {
               {"topics", "joints", "foot_forces", "contacts", "calibration", "T_body_cam0",
                "T_body_cam1", "robot", "frames"});
   if (const YAML::Node t = root["topics"]) {
-    r.allowOnly(t, "topics",
-                {"cam0", "cam1", "cam0_info", "cam1_info", "imu", "joints", "foot_forces",
-                 "contacts", "ground_truth"});
-    const auto topic = [&](const char* key, std::string& out) {
-      if (t[key]) out = r.string(t[key], std::string("topics.") + key);
-    };
-    topic("cam0", cfg.topics.cam0);
-    topic("cam1", cfg.topics.cam1);
-    topic("cam0_info", cfg.topics.cam0_info);
-    topic("cam1_info", cfg.topics.cam1_info);
-    topic("imu", cfg.topics.imu);
-    topic("joints", cfg.topics.joints);
-    topic("foot_forces", cfg.topics.foot_forces);
-    topic("contacts", cfg.topics.contacts);
-    topic("ground_truth", cfg.topics.ground_truth);
+    std::set<std::string> topic_keys;
+    for (const auto& entry : kTopicKeys) topic_keys.insert(entry.first);
+    r.allowOnly(t, "topics", topic_keys);
+    for (const auto& [key, field] : kTopicKeys) {
+      if (t[key]) cfg.topics.*field = r.string(t[key], std::string("topics.") + key);
+    }
   }
   if (const YAML::Node j = root["joints"]) {
     r.allowOnly(j, "joints", {"names"});
@@ -166,18 +166,9 @@ void writeRosConfig(const std::string& path, const RosConfig& cfg) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "topics" << YAML::Value << YAML::BeginMap;
-  const auto topic = [&out](const char* key, const std::string& value) {
-    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
-  };
-  topic("cam0", cfg.topics.cam0);
-  topic("cam1", cfg.topics.cam1);
-  topic("cam0_info", cfg.topics.cam0_info);
-  topic("cam1_info", cfg.topics.cam1_info);
-  topic("imu", cfg.topics.imu);
-  topic("joints", cfg.topics.joints);
-  topic("foot_forces", cfg.topics.foot_forces);
-  topic("contacts", cfg.topics.contacts);
-  topic("ground_truth", cfg.topics.ground_truth);
+  for (const auto& [key, field] : kTopicKeys) {
+    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << cfg.topics.*field;
+  }
   out << YAML::EndMap;
   if (!cfg.joint_names.empty()) {
     out << YAML::Key << "joints" << YAML::Value << YAML::BeginMap << YAML::Key << "names"
