@@ -53,8 +53,12 @@ wait_for 20 bash -c "rostopic info /walkvio/odometry 2> /dev/null | grep -q reco
 timeout 90 rosbag play -q -r 0.25 "$dir/seq.bag" --topics /cam0/image_raw /cam1/image_raw /imu0 \
   /joint_states /foot_forces /contacts > "$dir/play.log" 2>&1 || fail "rosbag play"
 sleep 3
+# `rosbag record` is a Python wrapper around the recorder binary: the recorder itself must get
+# the SIGINT to close the bag (the wrapper alone does not always pass it on).
+pkill -INT -P "$record" 2> /dev/null
 kill -INT "$record"
-for _ in $(seq 100); do kill -0 "$record" 2> /dev/null || break; sleep 0.1; done
+for _ in $(seq 200); do kill -0 "$record" 2> /dev/null || break; sleep 0.1; done
+for _ in $(seq 100); do [ -f "$dir/out.bag" ] && break; sleep 0.1; done
 [ -f "$dir/out.bag" ] || fail "no recorded bag"
 
 /usr/bin/python3 - "$dir/out.bag" "$dir/live.tum" "$dir/counts.txt" <<'PY' || fail "reading the recorded bag"
