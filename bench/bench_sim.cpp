@@ -9,7 +9,9 @@
 #include "walkvio/io/dataset_writer.hpp"
 #include "walkvio/io/motion_profile_yaml.hpp"
 #include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/legs/leg_kinematics.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/robot_motion.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -58,5 +60,28 @@ void BM_RenderStereoFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderStereoFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// 60 s of robot motion (figure-8, large): the body state at 1 kHz and the joints at 400 Hz,
+/// what the IMU and encoder models sample. Target (issue 3): well under 2.5 s.
+void BM_RobotMotionSixtySeconds(benchmark::State& state) {
+  const fs::path src(WALKVIO_SOURCE_DIR);
+  const walkvio::legs::LegKinematics kin(
+      walkvio::io::loadRobotConfig((src / "config/robots/anymal_c.yaml").string()));
+  walkvio::sim::PathConfig path;
+  path.shape = walkvio::sim::PathShape::kFigure8;
+  const walkvio::sim::MotionProfile profile =
+      walkvio::io::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
+  constexpr walkvio::TimeNs kMs = 1'000'000;
+  for (auto _ : state) {
+    const walkvio::sim::RobotMotion m(path, profile, kin, 60.0, 29);
+    double checksum = 0.0;
+    for (walkvio::TimeNs t = 0; t <= m.durationNs(); t += kMs) checksum += m.body(t).a_world_body.z();
+    for (walkvio::TimeNs t = 0; t <= m.durationNs(); t += 2500 * 1000) {
+      checksum += m.jointPositions(t).sum();
+    }
+    benchmark::DoNotOptimize(checksum);
+  }
+}
+BENCHMARK(BM_RobotMotionSixtySeconds)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

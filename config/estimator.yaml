@@ -29,9 +29,14 @@ estimator:
     max_accel_bias: 2.5           # [m/s^2]
     max_gyro_bias: 1.0            # [rad/s]
     max_position_jump_m: 1.0      # between consecutive frames
+    max_speed_m_s: 5.0            # a faster body has diverged
     max_rotation_jump_deg: 50.0
-    min_tracked_features: 4       # fewer in the newest frame for lost_frames frames: failure
+    min_tracked_features: 4       # fewer in the newest frame for lost_frames frames: vision lost
     lost_frames: 10
+    leg_fallback: true            # vision lost with legs: go on with IMU and legs (leg_inertial)
+                                  # and re-attach vision later; false or no legs: reset
+    restart_lookback_s: 1.0       # a reset restarts from the pose output this long before it
+    max_init_accel_deviation: 3.0 # [m/s^2] no initialization while |mean specific force| is off g
 imu:                              # densities: imu0/sensor.yaml's unless given here (Kalibr conventions)
   accel_noise_inflation: 10.0     # factors on the densities: datasheet values make the IMU
   gyro_noise_inflation: 3.0       # overconfident on a walking robot (tuned on seed-101 data; README)
@@ -56,6 +61,8 @@ tracker:
   equalize: false                 # CLAHE (VINS equalize)
   stereo_track: true
   stereo_max_vertical_px: 2.0
+  detect_frozen: true             # a left image equal to the previous one is refused (stuck camera)
+  max_track_gap_s: 0.5            # no tracking across a longer gap between accepted frames
 legs:                             # leg factors (vio-leg, walk-vio, leg-inertial; the mode switches them on)
   weight: 1.0                     # fixed factor on the leg residual in vio-leg: r* = weight r_L
   foot_sigma_m: 0.001             # foot point uncertainty per end (contact geometry) [m]

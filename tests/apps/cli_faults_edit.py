@@ -11,8 +11,11 @@ unlinked before it is rewritten, so a dataset copied with hard links (cp -al) ke
   rename-column OLD NEW      header column OLD is renamed
   drop-column NAME           header column NAME and its field in every row go
   scale-columns FACTOR N     the first N value columns (after the stamp) are multiplied
+  add-span T0_NS T1_NS COL VALUE  VALUE is added to field COL (1-based) of the rows with
+                             T0 <= stamp < T1 (relative to the first stamp): an IMU glitch
   truncate-bytes FRACTION    the file keeps the first FRACTION of its bytes
   write-png WIDTH HEIGHT     the file becomes a valid 8-bit grey PNG of that size (a gradient)
+  write-black-png WIDTH HEIGHT   ... an all-black one (a covered lens, a camera blackout)
 """
 import os
 import struct
@@ -31,10 +34,11 @@ def write(path, data):
         f.write(data)
 
 
-def png(width, height):
+def png(width, height, black=False):
     def chunk(kind, body):
         return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
-    raw = b"".join(b"\0" + bytes((x + y) % 256 for x in range(width)) for y in range(height))
+    raw = b"".join(b"\0" + bytes(0 if black else (x + y) % 256 for x in range(width))
+                   for y in range(height))
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
             + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
@@ -51,6 +55,9 @@ def split(text):
 def main(path, op, *args):
     if op == "write-png":
         write(path, png(int(args[0]), int(args[1])))
+        return
+    if op == "write-black-png":
+        write(path, png(int(args[0]), int(args[1]), black=True))
         return
     if op == "truncate-bytes":
         data = read(path)
@@ -82,6 +89,15 @@ def main(path, op, *args):
         keep = [i for i in range(len(lines))
                 if i not in rows or not t0 <= int(lines[i].split(",")[0]) < t1]
         lines = [lines[i] for i in keep]
+    elif op == "add-span":
+        t_first = int(lines[rows[0]].split(",")[0])
+        t0, t1 = t_first + int(args[0]), t_first + int(args[1])
+        col, value = int(args[2]) - 1, float(args[3])
+        for i in rows:
+            fields = lines[i].split(",")
+            if t0 <= int(fields[0]) < t1:
+                fields[col] = repr(float(fields[col]) + value)
+                lines[i] = ",".join(fields)
     elif op == "rename-column":
         h = lines[header[0]].split(",")
         h = [args[1] if c.split(" [")[0] == args[0] else c for c in h]

@@ -54,7 +54,8 @@ void solve(ceres::Problem& problem) {
 
 TEST(Marginalization, EliminatingAVariableKeepsTheSolutionOfTheRest) {
   testing::RandomStates rs(21);
-  const auto randomMatrix = [&] {
+  // -> Matrix2d: an `auto` return would be an expression referring to the local A.
+  const auto randomMatrix = [&]() -> Eigen::Matrix2d {
     Eigen::Matrix2d A;
     A << rs.uniform(-2, 2), rs.uniform(-2, 2), rs.uniform(-2, 2), rs.uniform(-2, 2);
     return A + 2.5 * Eigen::Matrix2d::Identity();

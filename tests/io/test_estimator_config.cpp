@@ -52,6 +52,12 @@ TEST(EstimatorConfig, ShippedFileHoldsTheDefaults) {
   EXPECT_EQ(o.accel_noise_inflation, d.accel_noise_inflation);
   EXPECT_EQ(o.gyro_noise_inflation, d.gyro_noise_inflation);
   EXPECT_EQ(o.max_td_change_s, d.max_td_change_s);
+  EXPECT_EQ(o.failure.max_speed_m_s, d.failure.max_speed_m_s);
+  EXPECT_EQ(o.failure.leg_fallback, d.failure.leg_fallback);
+  EXPECT_EQ(o.failure.restart_lookback_s, d.failure.restart_lookback_s);
+  EXPECT_EQ(o.failure.max_init_accel_deviation, d.failure.max_init_accel_deviation);
+  EXPECT_EQ(t.detect_frozen, td.detect_frozen);
+  EXPECT_EQ(t.max_track_gap_s, td.max_track_gap_s);
   EXPECT_EQ(o.legs.adaptive_weight.form, ld.adaptive_weight.form);
   EXPECT_EQ(o.legs.adaptive_weight.lambda_ref_px2, ld.adaptive_weight.lambda_ref_px2);
   EXPECT_EQ(o.legs.adaptive_weight.gamma_max, ld.adaptive_weight.gamma_max);
@@ -117,6 +123,27 @@ TEST(EstimatorConfig, UnknownAndIllTypedKeysNameTheKey) {
                     "imu.accel_noise_inflation");
   expectConfigError(writeConfig("infl_nan.yaml", "imu:\n  gyro_noise_inflation: .nan\n"),
                     "imu.gyro_noise_inflation");
+  expectConfigError(writeConfig("lookback.yaml", "estimator:\n  failure:\n    restart_lookback_s: -1\n"),
+                    "estimator.failure.restart_lookback_s");
+  expectConfigError(writeConfig("gap.yaml", "tracker:\n  max_track_gap_s: 0\n"),
+                    "tracker.max_track_gap_s");
+}
+
+TEST(EstimatorConfig, ReadsTheRecoveryKeys) {
+  estimator::EstimatorOptions o;
+  vision::TrackerOptions t;
+  loadEstimatorConfig(writeConfig("recovery.yaml",
+                                  "estimator:\n  failure:\n    leg_fallback: false\n"
+                                  "    max_speed_m_s: 2.5\n    restart_lookback_s: 0.5\n"
+                                  "    max_init_accel_deviation: 1.5\n"
+                                  "tracker:\n  detect_frozen: false\n  max_track_gap_s: 0.2\n"),
+                      o, t);
+  EXPECT_FALSE(o.failure.leg_fallback);
+  EXPECT_EQ(o.failure.max_speed_m_s, 2.5);
+  EXPECT_EQ(o.failure.restart_lookback_s, 0.5);
+  EXPECT_EQ(o.failure.max_init_accel_deviation, 1.5);
+  EXPECT_FALSE(t.detect_frozen);
+  EXPECT_EQ(t.max_track_gap_s, 0.2);
 }
 
 TEST(EstimatorConfig, ReadsTheImuNoiseInflationAndTheTdBound) {

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -242,19 +241,5 @@ TEST(MotionRobot, UnreachableStanceIsRejected) {
 }
 
 // body() at 1 kHz plus joint angles at 400 Hz over a 60 s sequence must take well under 5 s.
-TEST(MotionRobot, SixtySecondsSampleQuickly) {
-  const legs::LegKinematics kin = testing::anymalC();
-  const auto start = std::chrono::steady_clock::now();
-  const RobotMotion m(pathOf(PathShape::kFigure8), testing::profile("large"), kin, 60.0, 29);
-  double checksum = 0.0;
-  for (TimeNs t = 0; t <= m.durationNs(); t += kMs) checksum += m.body(t).a_world_body.z();
-  for (TimeNs t = 0; t <= m.durationNs(); t += 2500 * 1000) checksum += m.jointPositions(t).sum();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_TRUE(std::isfinite(checksum));
-  EXPECT_LT(seconds, 2.5) << "60 s of motion took " << seconds << " s";
-  std::printf("[ timing ] 60 s: body at 1 kHz + joints at 400 Hz in %.3f s\n", seconds);
-}
-
 }  // namespace
 }  // namespace walkvio::sim

@@ -242,12 +242,52 @@ TEST(TrackerSynthetic, BadInputGivesAStatusAndLeavesTheTrackerUnchanged) {
     if (f.track_length == 2) ++tracked;
   }
   EXPECT_GE(tracked, 140) << "tracks must continue across refused frames";
-  EXPECT_EQ(tracker.track(3000, second, cv::Mat()).right_status, FrameStatus::kEmptyImage);
+  const cv::Mat third = window(texture, {78.0, 80.0}, kImageSize);
+  EXPECT_EQ(tracker.track(3000, third, cv::Mat()).right_status, FrameStatus::kEmptyImage);
 
   // Colour input is converted.
   cv::Mat colour;
-  cv::cvtColor(second, colour, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(window(texture, {77.0, 80.0}, kImageSize), colour, cv::COLOR_GRAY2BGR);
   EXPECT_EQ(tracker.track(4000, colour, colour).status, FrameStatus::kOk);
+}
+
+TEST(TrackerSynthetic, FrozenFramesAreRefusedAndAGapRestartsTheTracks) {
+  const cv::Mat texture = randomTexture(cv::Size(800, 640), 37);
+  FeatureTracker tracker(TrackerOptions{}, pinhole());
+  const cv::Mat first = window(texture, {80.0, 80.0}, kImageSize);
+  const FrameFeatures a = tracker.track(0, first);
+  ASSERT_EQ(a.status, FrameStatus::kOk);
+  // A stuck driver repeats the frame (a copy, not the same buffer): refused, nothing changes.
+  for (int k = 1; k <= 3; ++k) {
+    const FrameFeatures frozen = tracker.track(k * kFramePeriodNs, first.clone());
+    EXPECT_EQ(frozen.status, FrameStatus::kFrozenImage);
+    EXPECT_TRUE(frozen.features.empty());
+  }
+  // One grey level in one pixel is a different frame.
+  cv::Mat almost = first.clone();
+  almost.at<std::uint8_t>(100, 100) = static_cast<std::uint8_t>(almost.at<std::uint8_t>(100, 100) ^ 1);
+  const FrameFeatures b = tracker.track(4 * kFramePeriodNs, almost);
+  ASSERT_EQ(b.status, FrameStatus::kOk);
+  int continued = 0;
+  for (const FeatureObservation& f : b.features) continued += f.track_length == 2 ? 1 : 0;
+  EXPECT_GE(continued, 140) << "within max_track_gap_s the tracks continue";
+
+  // After more than max_track_gap_s (0.5 s) without an accepted frame: new tracks only.
+  const FrameFeatures c =
+      tracker.track(4 * kFramePeriodNs + secondsToNs(0.6), window(texture, {79.0, 80.0}, kImageSize));
+  ASSERT_EQ(c.status, FrameStatus::kOk);
+  ASSERT_FALSE(c.features.empty());
+  for (const FeatureObservation& f : c.features) EXPECT_EQ(f.track_length, 1);
+  EXPECT_GT(c.features.front().id, b.features.back().id);
+
+  // Off: a repeated frame is tracked (zero motion).
+  TrackerOptions off;
+  off.detect_frozen = false;
+  FeatureTracker plain(off, pinhole());
+  ASSERT_EQ(plain.track(0, first).status, FrameStatus::kOk);
+  const FrameFeatures repeated = plain.track(kFramePeriodNs, first);
+  ASSERT_EQ(repeated.status, FrameStatus::kOk);
+  EXPECT_NEAR(repeated.mean_pixel_motion.norm(), 0.0, 1e-3);
 }
 
 TEST(TrackerSynthetic, ResetForgetsTracksButKeepsIdsUnique) {
@@ -516,6 +556,9 @@ TEST(TrackerSynthetic, InvalidOptionsAndRigThrow) {
   EXPECT_THROW(FeatureTracker(options, pinhole()), InvalidArgument);
   options = TrackerOptions{};
   options.window_size = 20;
+  EXPECT_THROW(FeatureTracker(options, pinhole()), InvalidArgument);
+  options = TrackerOptions{};
+  options.max_track_gap_s = 0.0;
   EXPECT_THROW(FeatureTracker(options, pinhole()), InvalidArgument);
   const Se3 leftwards(Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.05, 0.0, 0.0));
   EXPECT_THROW(FeatureTracker(TrackerOptions{}, pinhole(), pinhole(), leftwards), InvalidArgument);

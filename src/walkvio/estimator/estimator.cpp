@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <limits>
 
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/so3.hpp"
@@ -22,6 +23,8 @@ std::string toString(EstimatorStatus status) {
       return "tracking";
     case EstimatorStatus::kReset:
       return "reset";
+    case EstimatorStatus::kLegInertial:
+      return "leg_inertial";
   }
   return "unknown";
 }
@@ -109,7 +112,14 @@ void Estimator::addImu(const ImuSample& sample) {
 }
 
 void Estimator::addFrame(const vision::FrameFeatures& frame) {
-  if (frame.status != vision::FrameStatus::kOk) {
+  if (frame.status == vision::FrameStatus::kOk) {
+    if (unusable_images_ > 0) {
+      log::warn("frame at {} ns: images usable again after {} refused frame(s) ({:.2f} s)",
+                frame.t_ns, unusable_images_, nsToSeconds(frame.t_ns - *unusable_since_));
+      unusable_images_ = 0;
+    }
+    frame_queue_.push_back(frame);
+  } else if (frame.status == vision::FrameStatus::kStampNotIncreasing || !options_.use_imu) {
     FrameResult result;
     result.t_ns = frame.t_ns;
     result.status = initialized_ ? EstimatorStatus::kTracking : EstimatorStatus::kInitializing;
@@ -117,8 +127,19 @@ void Estimator::addFrame(const vision::FrameFeatures& frame) {
     log::warn("frame at {} ns skipped: {}", frame.t_ns, vision::toString(frame.status));
     if (frame_callback_) frame_callback_(result);
     return;
+  } else {
+    // A refused image (missing, frozen, wrong size) still clocks the window: a frame without
+    // features, carried by the IMU (and the legs), so a blackout leaves no hole in the window.
+    if (unusable_images_++ == 0) {
+      unusable_since_ = frame.t_ns;
+      log::warn("frame at {} ns: image not usable ({}); frames go on without features", frame.t_ns,
+                vision::toString(frame.status));
+    }
+    vision::FrameFeatures blind;
+    blind.t_ns = frame.t_ns;
+    blind.mean_pixel_motion = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    frame_queue_.push_back(std::move(blind));
   }
-  frame_queue_.push_back(frame);
   processQueuedFrames();
 }
 
@@ -199,22 +220,28 @@ bool Estimator::integrateTo(TimeNs t_img) {
 
 void Estimator::initializeFirstFrame(TimeNs t_img) {
   NavState s;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (const ImuSample& sample : imu_) {
+    if (sample.t_ns <= t_img && sample.t_ns >= t_img - 500'000'000) {
+      sum += sample.accel_m_s2;
+      ++n;
+    }
+  }
+  s.q_world_body =
+      gravityAlignedRotation(n > 0 ? Eigen::Vector3d(sum / n) : imu_.front().accel_m_s2);
   if (restart_from_) {
-    s.p_world_body = restart_from_->T_world_body.translation();
-    s.q_world_body = restart_from_->T_world_body.quaternion();
+    // Pose continuity after a reset: p = p_r + v_r (t - t_r), the yaw of the restart state, roll
+    // and pitch from gravity (a diverged state may have lost them).
+    const double dt = nsToSeconds(t_img - restart_from_->t_ns);
+    s.p_world_body =
+        restart_from_->T_world_body.translation() + restart_from_->v_world_body * std::max(0.0, dt);
+    const double yaw = so3::yaw(restart_from_->T_world_body.rotation());
+    s.q_world_body =
+        (Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * s.q_world_body)
+            .normalized();
     s.accel_bias = restart_from_->accel_bias;
     s.gyro_bias = restart_from_->gyro_bias;
-  } else {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (const ImuSample& sample : imu_) {
-      if (sample.t_ns <= t_img && sample.t_ns >= t_img - 500'000'000) {
-        sum += sample.accel_m_s2;
-        ++n;
-      }
-    }
-    s.q_world_body =
-        gravityAlignedRotation(n > 0 ? Eigen::Vector3d(sum / n) : imu_.front().accel_m_s2);
   }
   newest_ = 0;
   window_.setNav(0, s);
@@ -270,6 +297,35 @@ bool Estimator::initializeWithPnP() {
   state.q_world_body = T_world_body.quaternion();
   window_.setNav(s, state);
   return true;
+}
+
+void Estimator::restartInitialization(const vision::FrameFeatures& frame, TimeNs t_img) {
+  const NavState keep = window_.nav(newest_);
+  features_.clear();
+  window_.feet[0] = window_.feet[static_cast<std::size_t>(newest_)];
+  window_.mean_pixel_motion[0] = window_.mean_pixel_motion[static_cast<std::size_t>(newest_)];
+  newest_ = 0;
+  window_.setNav(0, keep);
+  window_.t_ns[0] = t_img;
+  window_.preintegration[0].reset();
+  features_.addFrame(0, frame, window_.td[0], options_.focal_length_px, 0.0, 0, 0);
+}
+
+bool Estimator::plausibleSpecificForce() const {
+  // Mean over the window's intervals of |dv_i| / dt_i, the specific force's magnitude: walking
+  // leaves it near g; an IMU glitch or saturation does not, and would corrupt the start.
+  double sum = 0.0;
+  for (int i = 1; i <= newest_; ++i) {
+    const auto& pre = *window_.preintegration[static_cast<std::size_t>(i)];
+    sum += pre.deltaV().norm() / std::max(pre.deltaTimeS(), 1e-9);
+  }
+  const double mean = sum / std::max(1, newest_);
+  if (std::abs(mean - options_.gravity_m_s2) <= options_.failure.max_init_accel_deviation) {
+    return true;
+  }
+  log::warn("initialization at {} ns deferred: mean specific force {:.2f} m/s^2 is not gravity",
+            window_.t_ns[0], mean);
+  return false;
 }
 
 void Estimator::finishInitialization() {
@@ -344,16 +400,9 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
     if (newest_ > 0 && !initializeWithPnP()) {
       // Not enough triangulated structure yet: restart the window from this frame.
       log::debug("PnP failed at {} ns: restarting initialization", t_img);
-      const NavState keep = window_.nav(newest_);
-      features_.clear();
-      window_.feet[0] = window_.feet[static_cast<std::size_t>(newest_)];
-      window_.mean_pixel_motion[0] = window_.mean_pixel_motion[static_cast<std::size_t>(newest_)];
-      newest_ = 0;
-      window_.setNav(0, keep);
-      window_.t_ns[0] = t_img;
-      window_.preintegration[0].reset();
-      features_.addFrame(0, frame, window_.td[0], options_.focal_length_px, 0.0, 0, 0);
+      restartInitialization(frame, t_img);
     }
+    if (newest_ == W && !plausibleSpecificForce()) restartInitialization(frame, t_img);
     features_.triangulate(cameraPoses(), options_.max_depth_m);
     if (newest_ == W) {
       finishInitialization();
@@ -383,12 +432,14 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
   if (failure) {
     result.status = EstimatorStatus::kReset;
     result.message = *failure;
-    restart_from_ = previous;
+    restart_from_ = restartState(previous);
     resetWindow(*failure);
     return result;
   }
+  if (vision_lost_) result.status = EstimatorStatus::kLegInertial;
   rejectOutliers();
   result.state = stateOf(newest_);
+  rememberState(*result.state);
   const Stopwatch marginalization_time;
   marginalizeAndSlide(keyframe);
   result.marginalization_ms = marginalization_time.elapsedMs();
@@ -671,12 +722,32 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
     if (track.depth_m > 0.0 && track.endFrame() == newest_ && !track.failed) ++tracked;
   }
   lost_frames_ = options_.use_vision && tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
+  if (lost_frames_ >= f.lost_frames && !vision_lost_) {
+    const std::string what = "vision lost: fewer than " +
+                             std::to_string(f.min_tracked_features) + " tracked features for " +
+                             std::to_string(lost_frames_) + " frames";
+    if (!f.leg_fallback || !legFactorsAvailable()) {
+      if (f.enabled) return what;
+    } else {
+      vision_lost_ = true;
+      vision_lost_since_ = now.t_ns;
+      log::warn("{} at {} ns; continuing on IMU and legs (leg_inertial) until features return",
+                what, now.t_ns);
+    }
+  } else if (lost_frames_ == 0 && vision_lost_) {
+    vision_lost_ = false;
+    log::warn("vision back at {} ns after {:.2f} s on IMU and legs: {} tracked features; tracking",
+              now.t_ns, nsToSeconds(now.t_ns - *vision_lost_since_), tracked);
+  }
   if (!f.enabled) return std::nullopt;
   if (now.accel_bias.norm() > f.max_accel_bias) {
     return "accelerometer bias " + std::to_string(now.accel_bias.norm()) + " m/s^2 too large";
   }
   if (now.gyro_bias.norm() > f.max_gyro_bias) {
     return "gyroscope bias " + std::to_string(now.gyro_bias.norm()) + " rad/s too large";
+  }
+  if (now.v_world_body.norm() > f.max_speed_m_s) {
+    return "speed " + std::to_string(now.v_world_body.norm()) + " m/s too large";
   }
   const double jump = (now.T_world_body.translation() - previous.T_world_body.translation()).norm();
   if (jump > f.max_position_jump_m) {
@@ -688,11 +759,36 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
   if (angle_deg > f.max_rotation_jump_deg) {
     return "rotation jumped " + std::to_string(angle_deg) + " deg between frames";
   }
-  if (lost_frames_ >= f.lost_frames) {
-    return "vision lost: fewer than " + std::to_string(f.min_tracked_features) +
-           " tracked features for " + std::to_string(lost_frames_) + " frames";
-  }
   return std::nullopt;
+}
+
+void Estimator::rememberState(const EstimatorState& state) {
+  recent_states_.push_back(state);
+  const TimeNs keep = secondsToNs(options_.failure.restart_lookback_s + 1.0);
+  while (recent_states_.size() > 1 && state.t_ns - recent_states_.front().t_ns > keep) {
+    recent_states_.pop_front();
+  }
+}
+
+EstimatorState Estimator::restartState(const EstimatorState& previous) {
+  // The newest state at least restart_lookback_s before the failure and (after a reset) at
+  // least as long after the re-initialization: a failure soon after one distrusts the new start
+  // too, and goes back to the anchor of the last reset.
+  const TimeNs lookback = secondsToNs(options_.failure.restart_lookback_s);
+  const TimeNs t_before = previous.t_ns - lookback;
+  const TimeNs t_after = recent_states_.empty() || !restart_anchor_
+                             ? std::numeric_limits<TimeNs>::min()
+                             : recent_states_.front().t_ns + lookback;
+  std::optional<EstimatorState> chosen;
+  for (const EstimatorState& s : recent_states_) {
+    if (s.t_ns <= t_before && s.t_ns >= t_after) chosen = s;
+  }
+  if (!chosen) {
+    chosen = restart_anchor_ ? *restart_anchor_
+                             : (recent_states_.empty() ? previous : recent_states_.front());
+  }
+  restart_anchor_ = chosen;
+  return *chosen;
 }
 
 void Estimator::resetWindow(const std::string& reason) {
@@ -703,6 +799,8 @@ void Estimator::resetWindow(const std::string& reason) {
   prior_blocks_.clear();
   initialized_ = false;
   lost_frames_ = 0;
+  vision_lost_ = false;
+  recent_states_.clear();
   newest_ = -1;
   propagated_.reset();
   for (auto& pre : window_.preintegration) pre.reset();

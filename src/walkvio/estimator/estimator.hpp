@@ -37,7 +37,9 @@ struct EstimatorState {
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
 };
 
-enum class EstimatorStatus { kInitializing, kTracking, kReset };
+/// kLegInertial: initialized, vision lost (no usable features for FailureOptions::lost_frames
+/// frames), tracking on IMU and legs until features return.
+enum class EstimatorStatus { kInitializing, kTracking, kReset, kLegInertial };
 std::string toString(EstimatorStatus status);
 
 /// What happened with one frame.
@@ -106,6 +108,10 @@ class Estimator {
   void initializeFirstFrame(TimeNs t_img);
   bool initializeWithPnP();
   void finishInitialization();
+  /// Starts the initialization window anew at this frame (slot 0).
+  void restartInitialization(const vision::FrameFeatures& frame, TimeNs t_img);
+  /// The window's mean specific force is within max_init_accel_deviation of g (no IMU glitch).
+  bool plausibleSpecificForce() const;
   bool optimize(FrameResult& result);
   void marginalizeAndSlide(bool keyframe);
   void marginalizeOldest();
@@ -114,6 +120,10 @@ class Estimator {
   void slideSecondNewest();
   std::optional<std::string> detectFailure(const EstimatorState& previous);
   void resetWindow(const std::string& reason);
+  /// Keeps the output states of the last restart_lookback_s + 1 s for restartState.
+  void rememberState(const EstimatorState& state);
+  /// Where to restart after a failure caught at `previous` (FailureOptions::restart_lookback_s).
+  EstimatorState restartState(const EstimatorState& previous);
   void rejectOutliers();
   /// Reprojection error [px] of each observation (anchor left excluded); nullopt: behind camera.
   std::vector<std::optional<double>> reprojectionErrorsPx(const FeatureTrack& track) const;
@@ -124,6 +134,8 @@ class Estimator {
   EstimatorState stateOf(int slot) const;
   void updatePropagation();
   std::unique_ptr<ceres::CostFunction> makeBiasPrior() const;
+  /// Leg factors can carry the window (legs enabled, kinematics and joint data given).
+  bool legFactorsAvailable() const;
   /// Frames wait for joint data that the IMU has already passed (up to wait_for_data_s).
   bool waitingForLegData(TimeNs t_img) const;
   /// Joint positions at t (Hermite with velocities where given, else linear); nullopt if the
@@ -157,6 +169,12 @@ class Estimator {
   bool initialized_ = false;
   int reset_count_ = 0;
   int lost_frames_ = 0;
+  bool vision_lost_ = false;            ///< in the leg-inertial fall-back (kLegInertial)
+  std::optional<TimeNs> vision_lost_since_;
+  int unusable_images_ = 0;             ///< consecutive frames whose image was refused
+  std::optional<TimeNs> unusable_since_;
+  std::deque<EstimatorState> recent_states_;  ///< output states, newest last (rememberState)
+  std::optional<EstimatorState> restart_anchor_;  ///< the state the last reset restarted from
   std::optional<EstimatorState> restart_from_;                  ///< last good state after a reset
   Eigen::Vector3d bias_prior_accel_ = Eigen::Vector3d::Zero();  ///< biases the first window is
   Eigen::Vector3d bias_prior_gyro_ = Eigen::Vector3d::Zero();   ///< held to (before any prior)

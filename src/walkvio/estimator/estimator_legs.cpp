@@ -44,6 +44,10 @@ void Estimator::addContact(const ContactState& contact) {
   processQueuedFrames();
 }
 
+bool Estimator::legFactorsAvailable() const {
+  return options_.legs.enabled && kinematics_ && !joints_.empty();
+}
+
 bool Estimator::waitingForLegData(TimeNs t_img) const {
   if (!options_.legs.enabled || !kinematics_ || joints_.empty()) return false;
   const bool behind = joints_.back().t_ns < t_img ||

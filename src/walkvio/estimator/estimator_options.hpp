@@ -30,9 +30,22 @@ struct FailureOptions {
   double max_accel_bias = 2.5;       ///< [m/s^2]
   double max_gyro_bias = 1.0;        ///< [rad/s]
   double max_position_jump_m = 1.0;  ///< between consecutive optimizations
+  /// A walking robot's body speed stays below this (ANYmal about 1 m/s, Go2 3.5 m/s); a faster
+  /// estimate has diverged (e.g. an IMU glitch integrated as motion, its features all rejected).
+  double max_speed_m_s = 5.0;
   double max_rotation_jump_deg = 50.0;
-  int min_tracked_features = 4;  ///< fewer in the newest frame for `lost_frames` frames: failure
+  int min_tracked_features = 4;  ///< fewer in the newest frame for `lost_frames` frames: lost
   int lost_frames = 10;
+  /// Vision lost with leg factors available: go on with IMU and legs (status leg_inertial) and
+  /// re-attach vision when features return, instead of resetting (issue 11). Without legs, or
+  /// false, lost vision is a failure that resets the window.
+  bool leg_fallback = true;
+  /// A reset restarts from the state output this long before the failure: the newest states are
+  /// already off when the failure is caught. The restart keeps that state's position (moved on at
+  /// its velocity to the new first frame) and yaw, and takes roll and pitch from gravity anew.
+  double restart_lookback_s = 1.0;
+  /// [m/s^2] initialization waits while the window's mean specific force differs more from g
+  double max_init_accel_deviation = 3.0;
 };
 
 enum class RobustLoss { kNone, kHuber, kCauchy };

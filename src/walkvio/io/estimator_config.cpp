@@ -174,9 +174,16 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   fail.read("max_accel_bias", o.failure.max_accel_bias);
   fail.read("max_gyro_bias", o.failure.max_gyro_bias);
   fail.read("max_position_jump_m", o.failure.max_position_jump_m);
+  fail.read("max_speed_m_s", o.failure.max_speed_m_s);
   fail.read("max_rotation_jump_deg", o.failure.max_rotation_jump_deg);
   fail.read("min_tracked_features", o.failure.min_tracked_features);
   fail.read("lost_frames", o.failure.lost_frames);
+  fail.read("leg_fallback", o.failure.leg_fallback);
+  fail.read("restart_lookback_s", o.failure.restart_lookback_s);
+  fail.read("max_init_accel_deviation", o.failure.max_init_accel_deviation);
+  if (!(o.failure.restart_lookback_s >= 0.0) || !std::isfinite(o.failure.restart_lookback_s)) {
+    throw ConfigError(path, "estimator.failure.restart_lookback_s", "must be a finite number >= 0");
+  }
   fail.finish();
   est.finish();
   Section imu = top.section("imu");
@@ -210,6 +217,11 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   tr.read("equalize", t.equalize);
   tr.read("stereo_track", t.stereo_track);
   tr.read("stereo_max_vertical_px", t.stereo_max_vertical_px);
+  tr.read("detect_frozen", t.detect_frozen);
+  tr.read("max_track_gap_s", t.max_track_gap_s);
+  if (!(t.max_track_gap_s > 0.0) || !std::isfinite(t.max_track_gap_s)) {
+    throw ConfigError(path, "tracker.max_track_gap_s", "must be a finite number > 0");
+  }
   tr.finish();
   loadLegs(top.section("legs"), path, o.legs, contact);
   Section pipe = top.section("pipeline");

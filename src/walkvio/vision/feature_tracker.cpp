@@ -39,6 +39,7 @@ void validate(const TrackerOptions& o) {
   require(o.stereo_max_vertical_px > 0.0, "stereo_max_vertical_px must be > 0");
   require(o.stereo_predicted_levels >= -1, "stereo_predicted_levels must be >= -1");
   require(std::isfinite(o.stereo_min_disparity_px), "stereo_min_disparity_px must be finite");
+  require(o.max_track_gap_s > 0.0, "max_track_gap_s must be > 0");
 }
 
 Eigen::Vector2d toEigen(const cv::Point2f& p) {
@@ -249,6 +250,16 @@ FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv
   }
 
   const cv::Mat gray = prepare(left, left_buffer_);
+  if (options_.detect_frozen && !prev_pyramid_.levels.empty() &&
+      prev_pyramid_.levels[0].size() == gray.size() &&
+      cv::norm(gray, prev_pyramid_.levels[0], cv::NORM_INF) == 0.0) {
+    frame.status = FrameStatus::kFrozenImage;
+    return frame;
+  }
+  if (prev_t_ns_ && t_ns - *prev_t_ns_ > secondsToNs(options_.max_track_gap_s)) {
+    tracks_.clear();
+    prev_pyramid_.levels.clear();
+  }
   ImagePyramid& pyramid = cur_pyramid_;
   buildPyramid(gray, options_, pyramid);
   const double dt_s = prev_t_ns_ ? nsToSeconds(t_ns - *prev_t_ns_) : 0.0;

@@ -9,8 +9,10 @@
 //  4. undistort, compute velocities (x_k - x_k-1) / (t_k - t_k-1) and the mean pixel motion d_k;
 //  5. match every feature into the right image (KLT left to right, forward-backward check,
 //     disparity / vertical-disparity sanity check in the left camera's orientation).
-// A frame with a bad left image or a stamp that does not increase is refused with a status and
-// leaves the tracker unchanged; a bad right image gives a left-only frame.
+// A frame with a bad left image, a stamp that does not increase or a left image identical to the
+// previous one (frozen camera, TrackerOptions::detect_frozen) is refused with a status and leaves
+// the tracker unchanged; a bad right image gives a left-only frame. After a gap of more than
+// max_track_gap_s since the previous accepted frame the tracks are dropped and detected anew.
 // Not thread safe: one tracker per camera stream.
 
 #include <Eigen/Core>

@@ -16,6 +16,8 @@ std::string toString(FrameStatus status) {
       return "image size differs from the calibration";
     case FrameStatus::kStampNotIncreasing:
       return "stamp not after the previous frame";
+    case FrameStatus::kFrozenImage:
+      return "frozen image (equal to the previous frame)";
   }
   return "unknown";
 }

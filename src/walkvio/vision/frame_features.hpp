@@ -23,6 +23,7 @@ enum class FrameStatus {
   kWrongImageType,      ///< not 8-bit with 1, 3 or 4 channels
   kWrongImageSize,      ///< size differs from the camera calibration
   kStampNotIncreasing,  ///< stamp <= the previous accepted frame's stamp
+  kFrozenImage,         ///< left image identical to the previous accepted one (stuck camera)
 };
 
 std::string toString(FrameStatus status);

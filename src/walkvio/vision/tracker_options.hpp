@@ -54,6 +54,12 @@ struct TrackerOptions {
                                           ///< (-1: full pyramid from the left pixel always)
   double stereo_min_disparity_px = -1.0;  ///< [px] tolerance for far points and noise
   double stereo_max_vertical_px = 2.0;    ///< [px] max vertical disparity (left fy)
+
+  // Camera faults. A stuck driver repeats its last frame; sensor noise makes two real frames
+  // differ in some pixel, so a left image equal to the previous one is refused (kFrozenImage).
+  // After a gap (dropped or refused frames) the old tracks would only find wrong matches.
+  bool detect_frozen = true;     ///< refuse a left image identical to the previous accepted one
+  double max_track_gap_s = 0.5;  ///< [s] longer since the previous accepted frame: re-detect
 };
 
 }  // namespace walkvio::vision
