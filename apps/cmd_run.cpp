@@ -29,6 +29,7 @@ struct RunArgs {
   std::string stats;
   double max_seconds = -1.0;
   bool threaded = false;
+  int prefetch = 4;
   std::string ros_config;  ///< bags only (docs/ros.md)
 };
 
@@ -65,6 +66,7 @@ int runDataset(const RunArgs& args) {
   request.data_dir = dataDir().string();
   request.max_seconds = args.max_seconds;
   request.threaded = args.threaded;
+  request.prefetch_frames = static_cast<std::size_t>(args.prefetch);
   Progress progress;
   MemoryTrace memory;  // RSS after each frame fed (on_progress is called once per frame)
   request.on_progress = [&progress, &memory](double fraction) {
@@ -111,6 +113,9 @@ Command addRunCommand(CLI::App& root) {
   app->add_option("--max-seconds", args->max_seconds, "Stop after this many seconds of data");
   app->add_flag("--threaded", args->threaded,
                 "Front end and estimator in two threads (as config pipeline.threaded: true)");
+  app->add_option("--prefetch", args->prefetch,
+                  "Stereo frames a reader thread decodes ahead (0: decode in the pipeline's thread)")
+      ->check(CLI::Range(0, 64));
   app->add_option("--ros-config", args->ros_config,
                   "Topics and calibration of a .bag dataset (default: <stem>.ros.yaml beside it)");
   return {app, [args] { return runDataset(*args); }};

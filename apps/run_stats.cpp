@@ -28,6 +28,7 @@ nlohmann::json frameStatsJson(const estimator::PipelineFrame& f) {
           {"build_ms", r.build_ms},
           {"solver_ms", r.solver_ms},
           {"marginalization_ms", r.marginalization_ms},
+          {"estimator_ms", r.estimator_ms},
           {"total_ms", f.total_ms},
           {"solver_iterations", r.solver_iterations},
           {"features", r.num_features},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the whole project with GCC, AddressSanitizer and UBSan (RelWithDebInfo, benchmarks off)
+# Builds the whole project with GCC, AddressSanitizer and UBSan (-O2 -g1, benchmarks off)
 # and runs the ctest suite; any ASan/LSan/UBSan report fails the test that raised it.
 # Usage: bash scripts/test-sanitizers.sh [build-dir] [ctest args...]   (default build-asan, all)
 #   e.g. bash scripts/test-sanitizers.sh build-asan -R 'test_io|test_vision|cli_faults'
@@ -12,7 +12,9 @@ export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_stri
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 start=$(date +%s)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ \
+# -g1: line tables are enough for the sanitizers' stack traces and build faster than -g.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+  -DCMAKE_CXX_COMPILER=g++ \
   -DWALKVIO_SANITIZE=ON -DWALKVIO_BUILD_BENCH=OFF -DPython3_EXECUTABLE=/usr/bin/python3
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)

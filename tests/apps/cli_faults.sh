@@ -4,16 +4,8 @@
 #   exit 1 and an error naming the file and its line or key, or
 #   exit 0, a warning on stderr, and an ATE against ground truth below a bound.
 # Image faults run vio (first 3 s); IMU and joint faults run leg-inertial (no image processing).
-set -u
 bin="$1"
-here="$(cd "$(dirname "$0")" && pwd)"
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-edit() { /usr/bin/python3 "$here/cli_faults_edit.py" "$@" || { echo "edit $* failed"; exit 1; }; }
-ate() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['ate_rmse_m'])" "$1"; }
-below() { /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < float(sys.argv[2]) else 1)" "$1" "$2"; }
+source "$(dirname "$0")/cli_common.sh"
 
 "$bin" sim --path circle --motion small --seconds 6 --seed 3 --out "$dir/base" > "$dir/sim.log" 2>&1 \
   || { cat "$dir/sim.log"; echo "FAIL: sim"; exit 1; }
@@ -35,7 +27,7 @@ expect_error() {
 # expect_ok NAME WARNING-PATTERN ATE-BOUND-M RUN-ARGS...: exit 0, the warning, ATE below the bound.
 expect_ok() {
   local name="$1" pattern="$2" bound="$3"; shift 3
-  "$bin" run --dataset "$dir/case" --out "$dir/out.tum" "$@" > /dev/null 2> "$dir/err.txt"
+  "$bin" run --dataset "$dir/case" --out "$dir/out.tum" --config "$det" "$@" > /dev/null 2> "$dir/err.txt"
   local code=$?
   if [ "$code" -ne 0 ]; then fail "$name: exit $code, expected 0"; tail -3 "$dir/err.txt"; return; fi
   if ! grep -qE -- "$pattern" "$dir/err.txt"; then

@@ -12,14 +12,8 @@
 # vio. The estimator must catch it, reset, defer the re-initialization until the IMU is sane
 # again, re-initialize from the pose before the glitch and finish with ATE < 15 cm (without the
 # recovery it ends metres off).
-set -u
 bin="$1"
-here="$(cd "$(dirname "$0")" && pwd)"
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-ate() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['ate_rmse_m'])" "$1"; }
+source "$(dirname "$0")/cli_common.sh"
 
 t0=5; t1=8  # blackout [s after the first frame]
 "$bin" sim --path circle --motion small --seconds 14 --seed 5 --out "$dir/base" > "$dir/sim.log" 2>&1 \
@@ -31,11 +25,11 @@ end_s=$(/usr/bin/python3 -c "print($first * 1e-9 + $t1)")
 # Frames (data rows, from 0) of the blackout at 20 Hz.
 k0=$((t0 * 20)); k1=$((t1 * 20 - 1))
 : > "$dir/black.png"
-/usr/bin/python3 "$here/cli_faults_edit.py" "$dir/black.png" write-black-png 640 480 || exit 1
+edit "$dir/black.png" write-black-png 640 480
 
 # run NAME MODE: walkvio run on $dir/NAME, trajectory NAME.tum, stats NAME.json, log NAME.log.
 run() {
-  "$bin" run --dataset "$dir/$1" --out "$dir/$1.tum" --mode "$2" --stats "$dir/$1.json" \
+  "$bin" run --dataset "$dir/$1" --out "$dir/$1.tum" --mode "$2" --config "$det" --stats "$dir/$1.json" \
     > /dev/null 2> "$dir/$1.log"
   local code=$?
   [ "$code" -eq 0 ] || { fail "$1: exit $code"; tail -3 "$dir/$1.log"; return 1; }
@@ -87,8 +81,7 @@ run black vio && {
 
 # Forced divergence: an accelerometer glitch.
 cp -al "$dir/base" "$dir/glitch"
-/usr/bin/python3 "$here/cli_faults_edit.py" "$dir/glitch/mav0/imu0/data.csv" add-span \
-  5000000000 5500000000 5 20.0 || exit 1
+edit "$dir/glitch/mav0/imu0/data.csv" add-span 5000000000 5500000000 5 20.0
 if run glitch vio; then
   e=$(ate "$dir/glitch.eval.json")
   grep -q "estimator reset #1" "$dir/glitch.log" || fail "glitch: no reset in the log"
@@ -98,8 +91,7 @@ if run glitch vio; then
   last=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['frames'][-1]['status'])" \
     "$dir/glitch.json")
   [ "$last" = tracking ] || fail "glitch: last frame $last, expected tracking"
-  /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 0.15 else 1)" "$e" \
-    || fail "glitch: ATE $e m >= 0.15 m"
+  below "$e" 0.15 || fail "glitch: ATE $e m >= 0.15 m"
   echo "ok   IMU glitch: $(grep -m1 'estimator reset' "$dir/glitch.log" | cut -c11-90); re-initialized; ATE $e m < 0.15 m"
 fi
 

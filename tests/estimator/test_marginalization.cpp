@@ -52,15 +52,24 @@ void solve(ceres::Problem& problem) {
   ceres::Solve(options, &problem, &summary);
 }
 
-TEST(Marginalization, EliminatingAVariableKeepsTheSolutionOfTheRest) {
-  testing::RandomStates rs(21);
-  // -> Matrix2d: an `auto` return would be an expression referring to the local A.
-  const auto randomMatrix = [&]() -> Eigen::Matrix2d {
+/// Well-conditioned random 2x2 factors and measurements of the linear tests.
+struct RandomLinear {
+  explicit RandomLinear(std::uint64_t seed) : rs(seed) {}
+  // Returns a Matrix2d, not `auto`: an expression would refer to the function's local A (the
+  // sanitizer build caught exactly that: a stack use after return).
+  Eigen::Matrix2d matrix() {
     Eigen::Matrix2d A;
     A << rs.uniform(-2, 2), rs.uniform(-2, 2), rs.uniform(-2, 2), rs.uniform(-2, 2);
     return A + 2.5 * Eigen::Matrix2d::Identity();
-  };
-  const auto randomVector = [&] { return Eigen::Vector2d(rs.uniform(-3, 3), rs.uniform(-3, 3)); };
+  }
+  Eigen::Vector2d vector() { return Eigen::Vector2d(rs.uniform(-3, 3), rs.uniform(-3, 3)); }
+  testing::RandomStates rs;
+};
+
+TEST(Marginalization, EliminatingAVariableKeepsTheSolutionOfTheRest) {
+  RandomLinear random(21);
+  const auto randomMatrix = [&] { return random.matrix(); };
+  const auto randomVector = [&] { return random.vector(); };
   double x1[2], x2[2], x3[2];
   // Factors: priors on x1 and x3, and x1-x2, x2-x3, x1-x3 relations.
   const std::vector<Term> terms = {
@@ -116,6 +125,54 @@ TEST(Marginalization, EliminatingAVariableKeepsTheSolutionOfTheRest) {
   }
   EXPECT_LT((Eigen::Vector2d(x2[0], x2[1]) - x2_full).norm(), 1e-9);
   EXPECT_LT((Eigen::Vector2d(x3[0], x3[1]) - x3_full).norm(), 1e-9);
+}
+
+TEST(Marginalization, ConstantBlocksStayOutOfThePriorAndKeepTheSolution) {
+  RandomLinear random(23);
+  const auto randomMatrix = [&] { return random.matrix(); };
+  const auto randomVector = [&] { return random.vector(); };
+  double x1[2], x2[2], x3[2] = {0.4, -0.9};  // x3: held constant (an extrinsic not estimated)
+  const std::vector<Term> terms = {
+      {std::make_shared<LinearCost>(std::vector<Eigen::Matrix2d>{randomMatrix()}, randomVector()),
+       {x1}},
+      {std::make_shared<LinearCost>(
+           std::vector<Eigen::Matrix2d>{randomMatrix(), -randomMatrix(), randomMatrix()},
+           randomVector()),
+       {x1, x2, x3}},
+      {std::make_shared<LinearCost>(std::vector<Eigen::Matrix2d>{randomMatrix(), -randomMatrix()},
+                                    randomVector()),
+       {x2, x3}},
+  };
+  ceres::Problem::Options keep;
+  keep.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  x1[0] = x1[1] = x2[0] = x2[1] = 0.0;
+  {
+    ceres::Problem full(keep);
+    for (const Term& t : terms) full.AddResidualBlock(t.cost.get(), nullptr, t.blocks);
+    full.SetParameterBlockConstant(x3);
+    solve(full);
+  }
+  const Eigen::Vector2d x2_full(x2[0], x2[1]);
+
+  x1[0] = -0.3, x1[1] = 0.8, x2[0] = 1.0, x2[1] = 2.0;
+  Marginalizer marginalizer;
+  marginalizer.setBlockConstant(x3);
+  marginalizer.addTerm({terms[0].cost, nullptr, terms[0].blocks, {true}});
+  marginalizer.addTerm({terms[1].cost, nullptr, terms[1].blocks, {true, false, false}});
+  const auto prior = marginalizer.marginalize();
+  ASSERT_TRUE(prior.has_value());
+  ASSERT_EQ(prior->blocks.size(), 1U) << "the constant block must not be in the prior";
+  EXPECT_EQ(prior->blocks[0].address, x2);
+  EXPECT_EQ(prior->jacobian.cols(), 2);
+  {
+    MarginalizationFactor prior_factor(std::make_shared<const MarginalizationPrior>(*prior));
+    ceres::Problem reduced(keep);
+    reduced.AddResidualBlock(&prior_factor, nullptr, std::vector<double*>{x2});
+    reduced.AddResidualBlock(terms[2].cost.get(), nullptr, terms[2].blocks);
+    reduced.SetParameterBlockConstant(x3);
+    solve(reduced);
+  }
+  EXPECT_LT((Eigen::Vector2d(x2[0], x2[1]) - x2_full).norm(), 1e-9);
 }
 
 /// r = sum_k A_k x_k - z over Euclidean blocks of any size (rows fixed).

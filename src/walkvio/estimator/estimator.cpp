@@ -172,7 +172,9 @@ void Estimator::processQueuedFrames() {
       reportDropped(frame, "no IMU data before it");
       continue;
     }
-    const FrameResult result = processFrame(frame, t_img);
+    const Stopwatch estimator_time;
+    FrameResult result = processFrame(frame, t_img);
+    result.estimator_ms = estimator_time.elapsedMs();
     if (frame_callback_) frame_callback_(result);
   }
 }
@@ -592,6 +594,7 @@ bool Estimator::optimize(FrameResult& result) {
   solver_options.trust_region_strategy_type = ceres::DOGLEG;
   solver_options.max_num_iterations = options_.solver.max_num_iterations;
   solver_options.max_solver_time_in_seconds = options_.solver.max_solver_time_s;
+  solver_options.function_tolerance = options_.solver.function_tolerance;
   solver_options.num_threads = 1;
   ceres::Solver::Summary summary;
   const NavState oldest_before = window_.nav(0);
@@ -817,11 +820,20 @@ void Estimator::marginalizeAndSlide(bool keyframe) {
   }
 }
 
+Marginalizer Estimator::windowMarginalizer() const {
+  Marginalizer marginalizer;
+  for (const auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
+  for (const auto& ext : window_.T_body_cam) {
+    marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
+    if (!options_.estimate_extrinsics) marginalizer.setBlockConstant(ext.data());
+  }
+  if (!options_.estimate_td) marginalizer.setBlockConstant(window_.td.data());
+  return marginalizer;
+}
+
 void Estimator::marginalizeOldest() {
   const Eigen::Vector3d g_world(0.0, 0.0, -options_.gravity_m_s2);
-  Marginalizer marginalizer;
-  for (auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
-  for (auto& ext : window_.T_body_cam) marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
+  Marginalizer marginalizer = windowMarginalizer();
   double* pose0 = window_.pose[0].data();
   double* sb0 = window_.speed_bias[0].data();
   if (prior_) {
@@ -922,9 +934,7 @@ void Estimator::marginalizeSecondNewest() {
     any = any || drop.back();
   }
   if (!any) return;
-  Marginalizer marginalizer;
-  for (auto& pose : window_.pose) marginalizer.setBlockKind(pose.data(), BlockKind::kPose);
-  for (auto& ext : window_.T_body_cam) marginalizer.setBlockKind(ext.data(), BlockKind::kPose);
+  Marginalizer marginalizer = windowMarginalizer();
   marginalizer.addTerm(
       {std::make_shared<MarginalizationFactor>(prior_), nullptr, prior_blocks_, drop});
   auto prior = marginalizer.marginalize();

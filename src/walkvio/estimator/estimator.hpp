@@ -51,6 +51,8 @@ struct FrameResult {
   double build_ms = 0.0;             ///< factor construction before the solve
   double solver_ms = 0.0;
   double marginalization_ms = 0.0;
+  double estimator_ms = 0.0;         ///< the whole frame in the estimator: the three above and
+                                     ///< the bookkeeping (triangulation, outliers, propagation)
   int solver_iterations = 0;
   int num_features = 0;         ///< features of this frame
   int num_window_features = 0;  ///< features in the optimization
@@ -114,6 +116,8 @@ class Estimator {
   bool plausibleSpecificForce() const;
   bool optimize(FrameResult& result);
   void marginalizeAndSlide(bool keyframe);
+  /// A Marginalizer that knows the window's pose blocks and its constant blocks.
+  Marginalizer windowMarginalizer() const;
   void marginalizeOldest();
   void marginalizeSecondNewest();
   void slideOldest();

@@ -15,6 +15,11 @@ struct SolverOptions {
   /// the same ATE (mean 0.0058 m against 0.0061 m at 8) at 5/8 of the solver time.
   int max_num_iterations = 5;
   double max_solver_time_s = 0.04;     ///< wall-time budget per optimization (VINS max_solver_time)
+  /// Stop when an iteration lowers the cost by less than this fraction (Ceres'
+  /// function_tolerance). Its default 1e-6 never stopped a window before max_num_iterations; at
+  /// 1e-4 a walk-vio window takes 3.7 iterations (the slip gate's re-solve included) at the same
+  /// ATE on the tuning sequences; 1e-3 (3.0) lost accuracy after an IMU gap (docs/speed.md).
+  double function_tolerance = 1e-4;
   double reprojection_huber_px = 1.0;  ///< Huber threshold on the weighted reprojection residual
   double reprojection_sigma_px = 1.5;  ///< pixel noise behind the reprojection weight focal/sigma
 };

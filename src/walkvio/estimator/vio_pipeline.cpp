@@ -35,7 +35,7 @@ void VioPipeline::connect() {
       pending_.pop_front();
     }
     frame.result = result;
-    frame.total_ms = frame.frontend_ms + result.solver_ms;
+    frame.total_ms = frame.frontend_ms + result.estimator_ms;
     if (callback_) callback_(frame);
   });
 }

@@ -41,7 +41,7 @@ namespace walkvio::estimator {
 struct PipelineFrame {
   FrameResult result;
   double frontend_ms = 0.0;
-  double total_ms = 0.0;  ///< front end + estimator for this frame
+  double total_ms = 0.0;  ///< front end + estimator (FrameResult::estimator_ms) for this frame
   int num_tracked = 0;    ///< features tracked from the previous frame
   int num_stereo = 0;
   Eigen::Vector2d mean_pixel_motion = Eigen::Vector2d::Zero();

@@ -15,5 +15,6 @@ walkvio_add_library(io
     estimator_config.cpp
     leg_data.cpp
     run_dataset.cpp
+    frame_prefetcher.cpp
   PUBLIC_DEPS walkvio::core walkvio::imu walkvio::legs walkvio::sim walkvio::vision walkvio::estimator
   PRIVATE_DEPS yaml-cpp ${OpenCV_LIBS})

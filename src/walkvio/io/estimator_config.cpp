@@ -163,6 +163,7 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   solver.read("max_solver_time_s", o.solver.max_solver_time_s);
   solver.read("reprojection_huber_px", o.solver.reprojection_huber_px);
   solver.read("reprojection_sigma_px", o.solver.reprojection_sigma_px);
+  solver.read("function_tolerance", o.solver.function_tolerance);
   solver.finish();
   Section key = est.section("keyframe");
   key.read("min_parallax_px", o.keyframe.min_parallax_px);

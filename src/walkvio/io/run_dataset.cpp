@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "walkvio/core/errors.hpp"
@@ -10,6 +11,7 @@
 #include "walkvio/io/camera_yaml.hpp"
 #include "walkvio/io/estimator_config.hpp"
 #include "walkvio/io/euroc_images.hpp"
+#include "walkvio/io/frame_prefetcher.hpp"
 #include "walkvio/io/imu_csv.hpp"
 #include "walkvio/io/leg_data.hpp"
 #include "walkvio/io/robot_config_yaml.hpp"
@@ -282,11 +284,17 @@ RunOutput runMeasurements(const MeasurementSource& source, const RunRequest& req
     }
   };
   TimeNs t_last = t_start;
-  for (std::size_t f = 0; f < frame_stamps.size() && frame_stamps[f] <= t_end; ++f) {
+  std::size_t num_frames = 0;
+  while (num_frames < frame_stamps.size() && frame_stamps[num_frames] <= t_end) ++num_frames;
+  std::optional<FramePrefetcher> prefetcher;
+  if (use_cameras && request.prefetch_frames > 0) {
+    prefetcher.emplace(source.load_frame, 0, num_frames, request.prefetch_frames);
+  }
+  for (std::size_t f = 0; f < num_frames; ++f) {
     const TimeNs t = frame_stamps[f];
     feedUntil(t);
     if (use_cameras) {
-      const StereoPair pair = source.load_frame(f);
+      const StereoPair pair = prefetcher ? prefetcher->next() : source.load_frame(f);
       pipeline->addStereo(t, pair.first, pair.second);
     } else {
       pipeline->addBlindFrame(t);

@@ -41,6 +41,8 @@ struct RunRequest {
   std::string data_dir;      ///< folder holding config/ (for robot_config lookup)
   double max_seconds = -1.0;                 ///< stop after this much data; <= 0: all
   bool threaded = false;  ///< front end and estimator in two threads (or config pipeline.threaded)
+  /// Frames decoded ahead by a reader thread (FramePrefetcher); 0: decoded in the run's thread.
+  std::size_t prefetch_frames = 4;
   std::function<void(double)> on_progress;   ///< fraction of the data processed, in [0, 1]
 };
 

@@ -18,6 +18,8 @@ void Marginalizer::setBlockKind(const double* block, BlockKind kind) {
   kinds_.emplace_back(block, kind);
 }
 
+void Marginalizer::setBlockConstant(const double* block) { constants_.push_back(block); }
+
 void Marginalizer::addTerm(MarginalizationTerm term) { terms_.push_back(std::move(term)); }
 
 namespace {
@@ -29,7 +31,8 @@ struct BlockInfo {
   int ambient = 0;
   int tangent = 0;
   bool drop = false;
-  int offset = -1;  ///< in the stacked tangent vector
+  bool constant = false;  ///< held constant: no Jacobian, not in the prior
+  int offset = -1;        ///< in the stacked tangent vector
 };
 
 /// Folds a robust loss into residual and Jacobian (Triggs et al., "Bundle adjustment - a modern
@@ -138,6 +141,8 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
           if (ptr == address) it->second.kind = kind;
         }
         it->second.tangent = tangentSize(it->second.kind, sizes[b]);
+        it->second.constant =
+            std::find(constants_.begin(), constants_.end(), address) != constants_.end();
       }
       if (term.drop[b]) it->second.drop = true;
     }
@@ -145,14 +150,14 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
   int m = 0, k = 0;
   for (const double* address : order) {
     BlockInfo& info = blocks[address];
-    if (info.drop) {
+    if (info.drop && !info.constant) {
       info.offset = m;
       m += info.tangent;
     }
   }
   for (const double* address : order) {
     BlockInfo& info = blocks[address];
-    if (!info.drop) {
+    if (!info.drop && !info.constant) {
       info.offset = m + k;
       k += info.tangent;
     }
@@ -177,15 +182,17 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
     J_tangent.resize(sizes.size());
     term_info.resize(sizes.size());
     for (std::size_t b = 0; b < sizes.size(); ++b) {
-      J_ambient[b].resize(rows, sizes[b]);
-      J_ptrs[b] = J_ambient[b].data();
       term_info[b] = &blocks.at(term.parameter_blocks[b]);
+      J_ambient[b].resize(rows, sizes[b]);
+      J_ptrs[b] = term_info[b]->constant ? nullptr : J_ambient[b].data();
     }
     if (!term.cost->Evaluate(term.parameter_blocks.data(), r.data(), J_ptrs.data())) {
       return std::nullopt;
     }
     for (std::size_t b = 0; b < sizes.size(); ++b) {
-      if (term_info[b]->kind == BlockKind::kPose) {
+      if (term_info[b]->constant) {
+        J_tangent[b].resize(rows, 0);
+      } else if (term_info[b]->kind == BlockKind::kPose) {
         Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus;
         PoseManifold().PlusJacobian(term.parameter_blocks[b], plus.data());
         J_tangent[b].noalias() = J_ambient[b] * plus;
@@ -196,9 +203,11 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
     if (term.loss) applyLoss(*term.loss, r, J_tangent);
     for (std::size_t a = 0; a < sizes.size(); ++a) {
       const BlockInfo& ia = *term_info[a];
+      if (ia.constant) continue;
       g.segment(ia.offset, ia.tangent).noalias() += J_tangent[a].transpose() * r;
       for (std::size_t c = 0; c < sizes.size(); ++c) {
         const BlockInfo& ic = *term_info[c];
+        if (ic.constant) continue;
         H.block(ia.offset, ic.offset, ia.tangent, ic.tangent).noalias() +=
             J_tangent[a].transpose() * J_tangent[c];
       }
@@ -226,7 +235,7 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
   prior.residual = D_inv_sqrt.asDiagonal() * Linv_Pb;
   for (const double* address : order) {
     const BlockInfo& info = blocks[address];
-    if (info.drop) continue;
+    if (info.drop || info.constant) continue;
     MarginalizationPrior::Block block;
     block.address = const_cast<double*>(address);
     block.kind = info.kind;

@@ -51,6 +51,9 @@ class Marginalizer {
  public:
   /// Declares a block's kind; undeclared blocks are Euclidean of the size the cost says.
   void setBlockKind(const double* block, BlockKind kind);
+  /// A block the window holds constant (extrinsics or td not estimated): its Jacobians are not
+  /// evaluated and the prior does not constrain it. It must not be dropped.
+  void setBlockConstant(const double* block);
   void addTerm(MarginalizationTerm term);
 
   /// Linearizes all terms at the blocks' current values and eliminates the dropped blocks.
@@ -60,6 +63,7 @@ class Marginalizer {
  private:
   std::vector<MarginalizationTerm> terms_;
   std::vector<std::pair<const double*, BlockKind>> kinds_;
+  std::vector<const double*> constants_;
 };
 
 /// The prior as a Ceres cost: parameter blocks are the prior's blocks in order (the caller passes
