@@ -5,9 +5,11 @@
 //
 // Feed IMU samples and tracked frames in time order. A frame is processed once the IMU covers
 // its stamp (+ td); results arrive through the callback given to setFrameCallback, in order.
-// The estimator never throws on bad data: NaN or out-of-order samples are dropped with a warning,
-// a failure (diverging biases, a jump, lost tracking) resets the window and re-initializes from the
-// last good pose.
+// The estimator never throws on bad data: NaN or out-of-order samples are dropped with a warning;
+// a frame whose image was refused still clocks the window, without features. Lost vision with
+// leg factors continues on IMU and legs (status kLegInertial) until features return; any other
+// failure (non-finite state, biases, speed, a jump, lost vision without legs) resets the window
+// and re-initializes from the state restart_lookback_s before it (FailureOptions).
 
 #include <ceres/loss_function.h>
 
