@@ -120,12 +120,7 @@ void Estimator::addFrame(const vision::FrameFeatures& frame) {
     }
     frame_queue_.push_back(frame);
   } else if (frame.status == vision::FrameStatus::kStampNotIncreasing || !options_.use_imu) {
-    FrameResult result;
-    result.t_ns = frame.t_ns;
-    result.status = initialized_ ? EstimatorStatus::kTracking : EstimatorStatus::kInitializing;
-    result.message = "frame skipped: " + vision::toString(frame.status);
-    log::warn("frame at {} ns skipped: {}", frame.t_ns, vision::toString(frame.status));
-    if (frame_callback_) frame_callback_(result);
+    reportNotProcessed(frame.t_ns, "skipped: " + vision::toString(frame.status));
     return;
   } else {
     // A refused image (missing, frozen, wrong size) still clocks the window: a frame without
@@ -135,10 +130,7 @@ void Estimator::addFrame(const vision::FrameFeatures& frame) {
       log::warn("frame at {} ns: image not usable ({}); frames go on without features", frame.t_ns,
                 vision::toString(frame.status));
     }
-    vision::FrameFeatures blind;
-    blind.t_ns = frame.t_ns;
-    blind.mean_pixel_motion = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
-    frame_queue_.push_back(std::move(blind));
+    frame_queue_.push_back(vision::FrameFeatures::blind(frame.t_ns));
   }
   processQueuedFrames();
 }
@@ -150,11 +142,15 @@ void Estimator::flush() {
 }
 
 void Estimator::reportDropped(const vision::FrameFeatures& frame, const std::string& why) {
-  log::warn("frame at {} ns dropped: {}", frame.t_ns, why);
+  reportNotProcessed(frame.t_ns, "dropped: " + why);
+}
+
+void Estimator::reportNotProcessed(TimeNs t_ns, const std::string& what) {
+  log::warn("frame at {} ns {}", t_ns, what);
   FrameResult result;
-  result.t_ns = frame.t_ns;
+  result.t_ns = t_ns;
   result.status = initialized_ ? EstimatorStatus::kTracking : EstimatorStatus::kInitializing;
-  result.message = "frame dropped: " + why;
+  result.message = "frame " + what;
   if (frame_callback_) frame_callback_(result);
 }
 
@@ -438,7 +434,7 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
     resetWindow(*failure);
     return result;
   }
-  if (vision_lost_) result.status = EstimatorStatus::kLegInertial;
+  if (vision_lost_since_) result.status = EstimatorStatus::kLegInertial;
   rejectOutliers();
   result.state = stateOf(newest_);
   rememberState(*result.state);
@@ -725,22 +721,21 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
     if (track.depth_m > 0.0 && track.endFrame() == newest_ && !track.failed) ++tracked;
   }
   lost_frames_ = options_.use_vision && tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
-  if (lost_frames_ >= f.lost_frames && !vision_lost_) {
+  if (lost_frames_ >= f.lost_frames && !vision_lost_since_) {
     const std::string what = "vision lost: fewer than " +
                              std::to_string(f.min_tracked_features) + " tracked features for " +
                              std::to_string(lost_frames_) + " frames";
     if (!f.leg_fallback || !legFactorsAvailable()) {
       if (f.enabled) return what;
     } else {
-      vision_lost_ = true;
       vision_lost_since_ = now.t_ns;
       log::warn("{} at {} ns; continuing on IMU and legs (leg_inertial) until features return",
                 what, now.t_ns);
     }
-  } else if (lost_frames_ == 0 && vision_lost_) {
-    vision_lost_ = false;
+  } else if (lost_frames_ == 0 && vision_lost_since_) {
     log::warn("vision back at {} ns after {:.2f} s on IMU and legs: {} tracked features; tracking",
               now.t_ns, nsToSeconds(now.t_ns - *vision_lost_since_), tracked);
+    vision_lost_since_.reset();
   }
   if (!f.enabled) return std::nullopt;
   if (now.accel_bias.norm() > f.max_accel_bias) {
@@ -802,7 +797,7 @@ void Estimator::resetWindow(const std::string& reason) {
   prior_blocks_.clear();
   initialized_ = false;
   lost_frames_ = 0;
-  vision_lost_ = false;
+  vision_lost_since_.reset();
   recent_states_.clear();
   newest_ = -1;
   propagated_.reset();

@@ -106,6 +106,8 @@ class Estimator {
  private:
   void processQueuedFrames();
   void reportDropped(const vision::FrameFeatures& frame, const std::string& why);
+  /// Logs "frame at <t> ns <what>" and hands the frame's result (no state) to the callback.
+  void reportNotProcessed(TimeNs t_ns, const std::string& what);
   FrameResult processFrame(const vision::FrameFeatures& frame, TimeNs t_img);
   /// Integrates the IMU from the newest slot's stamp to t_img into slot `newest_ + (slot copy)`.
   bool integrateTo(TimeNs t_img);
@@ -175,8 +177,7 @@ class Estimator {
   bool initialized_ = false;
   int reset_count_ = 0;
   int lost_frames_ = 0;
-  bool vision_lost_ = false;            ///< in the leg-inertial fall-back (kLegInertial)
-  std::optional<TimeNs> vision_lost_since_;
+  std::optional<TimeNs> vision_lost_since_;  ///< set: in the leg-inertial fall-back (kLegInertial)
   int unusable_images_ = 0;             ///< consecutive frames whose image was refused
   std::optional<TimeNs> unusable_since_;
   std::deque<EstimatorState> recent_states_;  ///< output states, newest last (rememberState)

@@ -1,7 +1,6 @@
 #include "walkvio/estimator/vio_pipeline.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <utility>
 
 #include "walkvio/core/stopwatch.hpp"
@@ -77,9 +76,7 @@ void VioPipeline::addStereo(TimeNs t_ns, const cv::Mat& left, const cv::Mat& rig
 
 void VioPipeline::addBlindFrame(TimeNs t_ns) {
   FrameJob job;
-  job.features.t_ns = t_ns;
-  job.features.mean_pixel_motion =
-      Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  job.features = vision::FrameFeatures::blind(t_ns);
   submit(std::move(job));
 }
 

@@ -1,6 +1,15 @@
 #include "walkvio/vision/frame_features.hpp"
 
+#include <limits>
+
 namespace walkvio::vision {
+
+FrameFeatures FrameFeatures::blind(TimeNs t_ns) {
+  FrameFeatures frame;
+  frame.t_ns = t_ns;
+  frame.mean_pixel_motion = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  return frame;
+}
 
 std::string toString(FrameStatus status) {
   switch (status) {

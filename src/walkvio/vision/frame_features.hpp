@@ -62,6 +62,10 @@ struct FrameFeatures {
   Eigen::Vector2d mean_pixel_motion = Eigen::Vector2d::Zero();  ///< d_k [px]
   int num_motion_features = 0;  ///< M, the features d_k averages over
   TrackerStats stats;
+
+  /// A frame without image features at t_ns (no camera, or its image refused): d_k is NaN, so
+  /// the walking-motion PCA leaves it out.
+  static FrameFeatures blind(TimeNs t_ns);
 };
 
 }  // namespace walkvio::vision
