@@ -210,6 +210,10 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
       "vins_seq.yaml", std::string("%YAML:1.0t\xf2\xff\xff\xff\n-   a: [1, 0, 0, 0.1, 0, 1, 0, 0, 0, 0, 1, "
                                    "0, 0, 0, 0, 1]\n"));
   EXPECT_THROW(loadEstimatorConfig(seq, o2, t2), ParseError);
+  // Found by fuzzing: OpenCV 4.6's reader looped forever on this block sequence.
+  EXPECT_THROW(loadEstimatorConfig(writeConfig("vins_hang.yaml", "%YAML:1.0\n  a: 1\n-   -\n"),
+                                   o2, t2),
+               ParseError);
 }
 
 }  // namespace

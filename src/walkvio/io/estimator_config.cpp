@@ -362,6 +362,21 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
 /// is a sequence); that is a malformed file, not a crash.
 ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
                          vision::TrackerOptions& t) {
+  // OpenCV 4.6's YAML reader loops forever on some block sequences (found by fuzzing:
+  // "%YAML:1.0\n  a: 1\n-   -\n"). VINS-Fusion configs have none (matrices use flow style
+  // [ ... ]), so a "- " item is refused before OpenCV sees the file.
+  {
+    std::ifstream in(path);
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+      const std::size_t k = line.find_first_not_of(" \t");
+      if (k != std::string::npos && line[k] == '-' &&
+          (k + 1 == line.size() || line[k + 1] == ' ' || line[k + 1] == '\t' ||
+           line[k + 1] == '\r')) {
+        throw ParseError(path, number, "a block sequence item ('- '): not a VINS-Fusion config");
+      }
+    }
+  }
   try {
     return readVinsNodes(path, o, t);
   } catch (const cv::Exception& e) {
