@@ -11,7 +11,7 @@ endif()
 
 option(WALKVIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WALKVIO_BUILD_BENCH "Build the Google Benchmark micro benchmarks" ON)
-option(WALKVIO_SANITIZE "Build every walkvio target with AddressSanitizer and UBSan (scripts/test-sanitizers.sh)" OFF)
+option(WALKVIO_SANITIZE "Build every walkvio target with AddressSanitizer and UBSan (scripts/test.sh)" OFF)
 option(WALKVIO_FUZZ "Build the libFuzzer parser targets of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

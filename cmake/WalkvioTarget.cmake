@@ -16,9 +16,11 @@ function(walkvio_target_settings target)
       -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
   endif()
-  # Fuzz builds: coverage instrumentation for libFuzzer in the libraries too (the fuzz
-  # executables add -fsanitize=fuzzer, which brings libFuzzer's main).
-  if(WALKVIO_FUZZ)
+  # Fuzz builds: coverage instrumentation for libFuzzer in the code the fuzz targets reach
+  # (tests/fuzz adds it to its parser library; the fuzz executables add -fsanitize=fuzzer,
+  # which brings libFuzzer's main). Not everywhere: in a tree that also builds the tests
+  # (scripts/test.sh) the counters would slow every instrumented test.
+  if(WALKVIO_FUZZ AND target MATCHES "^walkvio_(core|eval|fuzz_.*)$")
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang (ASan + UBSan + libFuzzer) in build-fuzz
-# and runs each for the given time, two at a time, starting from its seed corpus
-# tests/fuzz/corpus/<target>/ (the inputs found are kept in build-fuzz/corpus/<target>/).
+# (or in WALKVIO_FUZZ_BUILD, used as it is when already configured for fuzzing) and runs each
+# for the given time, two at a time, starting from its seed corpus tests/fuzz/corpus/<target>/
+# (the inputs found are kept in <build>/corpus/<target>/).
 # Fails on any crash, leak, timeout or out-of-memory input and prints the reproducer's path.
 # Usage: bash scripts/fuzz.sh [seconds-per-target] [target ...]   (default 60 s, every target)
 set -uo pipefail
@@ -17,9 +18,13 @@ fi
 
 start=$(date +%s)
 mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DWALKVIO_FUZZ=ON -DWALKVIO_BUILD_TESTS=OFF -DWALKVIO_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 \
-  || { cat "$build/configure.log"; echo "fuzz: configure failed"; exit 1; }
+# A tree configured with WALKVIO_FUZZ (scripts/test.sh's build-ci) is used as it is.
+if ! grep -q "^WALKVIO_FUZZ:BOOL=ON" "$build/CMakeCache.txt" 2>/dev/null; then
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld \
+    -DWALKVIO_FUZZ=ON -DWALKVIO_BUILD_TESTS=OFF -DWALKVIO_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 \
+    || { cat "$build/configure.log"; echo "fuzz: configure failed"; exit 1; }
+fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" || { echo "fuzz: build failed"; exit 1; }
 echo "fuzz: built ${#targets[@]} targets in $(( $(date +%s) - start )) s; ${seconds} s each"
 

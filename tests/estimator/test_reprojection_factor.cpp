@@ -105,5 +105,31 @@ TEST(Reprojection, AllThreeFactorsPassTheJacobianCheck) {
   }
 }
 
+TEST(Reprojection, ConstantBlocksLeaveTheOtherJacobiansUnchanged) {
+  // In the window the extrinsics and td are constant (Ceres passes null for their Jacobians),
+  // and the factor skips them: the pose and inverse-depth Jacobians must not change.
+  testing::RandomStates rs(11);
+  const StereoScene s = makeScene(rs, false, false, 0.01);
+  double pi[7], pj[7], c0[7], c1[7], lambda[1] = {s.lambda}, td[1] = {s.td};
+  poseToParameters(s.T_w_bi, pi);
+  poseToParameters(s.T_w_bj, pj);
+  poseToParameters(s.T_b_c0, c0);
+  poseToParameters(s.T_b_c1, c1);
+  const double* params[] = {pi, pj, c0, c1, lambda, td};
+  const ReprojectionTwoFrameTwoCamFactor f(s.obs);
+  double r_all[2], r_some[2];
+  double J_all[6][14], J_some[6][14];
+  double* all[] = {J_all[0], J_all[1], J_all[2], J_all[3], J_all[4], J_all[5]};
+  double* some[] = {J_some[0], J_some[1], nullptr, nullptr, J_some[4], nullptr};
+  ASSERT_TRUE(f.Evaluate(params, r_all, all));
+  ASSERT_TRUE(f.Evaluate(params, r_some, some));
+  EXPECT_EQ(r_all[0], r_some[0]);
+  EXPECT_EQ(r_all[1], r_some[1]);
+  for (const int b : {0, 1, 4}) {
+    const int size = b < 4 ? 14 : 2;
+    for (int i = 0; i < size; ++i) EXPECT_EQ(J_all[b][i], J_some[b][i]) << "block " << b;
+  }
+}
+
 }  // namespace
 }  // namespace walkvio::estimator

@@ -67,20 +67,26 @@ struct SchurComplement {
 
 /// The Schur complement H_kk - H_km H_mm^+ H_mk, b_k - H_km H_mm^+ b_m, in two steps:
 ///  1. dropped 1-dim blocks that share no factor with another dropped 1-dim block (the inverse
-///     depths of the landmarks anchored in the dropped frame) have a diagonal H_mm part and are
-///     eliminated one by one, H <- H - H_:l H_l: / H_ll over H_:l's nonzeros (O(nnz^2) each);
+///     depths of the landmarks anchored in the dropped frame: they couple with the frame's pose
+///     and the kept frames, never with each other) are eliminated one by one,
+///     H <- H - H_:l H_l: / H_ll over H_:l's nonzeros (O(nnz^2) each); this is exact Gaussian
+///     elimination, the updates of the dropped frame's entries included;
 ///  2. the rest of the dropped block (the frame's pose and speed/biases: a few dimensions) with
 ///     an eigen-decomposition pseudo-inverse (eigenvalues below the threshold carry nothing).
 /// A 1-dim block with H_ll below the threshold carries no information and is just removed.
-SchurComplement eliminate(Eigen::MatrixXd& H, Eigen::VectorXd& g, int m, double threshold) {
+/// `one_dim[a]` (a < m) marks the coordinates that are 1-dim dropped blocks.
+SchurComplement eliminate(Eigen::MatrixXd& H, Eigen::VectorXd& g, int m, double threshold,
+                          const std::vector<bool>& one_dim) {
   const int n = static_cast<int>(H.rows());
-  std::vector<bool> scalar(static_cast<std::size_t>(m), true);
-  // A coordinate of a multi-dim block couples with its block neighbours: only scalar blocks whose
-  // off-diagonal entries to every other dropped coordinate vanish are eliminated in step 1.
+  std::vector<int> candidates;
   for (int a = 0; a < m; ++a) {
-    for (int b = 0; b < m && scalar[static_cast<std::size_t>(a)]; ++b) {
-      if (b != a && H(a, b) != 0.0) scalar[static_cast<std::size_t>(a)] = false;
-    }
+    if (one_dim[static_cast<std::size_t>(a)]) candidates.push_back(a);
+  }
+  std::vector<bool> scalar(static_cast<std::size_t>(m), false);
+  for (const int a : candidates) {
+    bool coupled = false;
+    for (const int b : candidates) coupled = coupled || (b != a && H(a, b) != 0.0);
+    scalar[static_cast<std::size_t>(a)] = !coupled;
   }
   std::vector<int> nonzero;
   for (int l = 0; l < m; ++l) {
@@ -129,11 +135,15 @@ SchurComplement eliminate(Eigen::MatrixXd& H, Eigen::VectorXd& g, int m, double 
 std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_threshold) const {
   std::map<const double*, BlockInfo> blocks;
   std::vector<const double*> order;  // first-seen order, for a deterministic layout
+  // The terms' blocks in term order, looked up once (map nodes stay put): a window has
+  // thousands of terms, and the accumulation below would repeat every lookup.
+  std::vector<BlockInfo*> term_blocks;
   for (const MarginalizationTerm& term : terms_) {
     const auto& sizes = term.cost->parameter_block_sizes();
     for (std::size_t b = 0; b < term.parameter_blocks.size(); ++b) {
       const double* address = term.parameter_blocks[b];
       auto [it, inserted] = blocks.try_emplace(address);
+      term_blocks.push_back(&it->second);
       if (inserted) {
         order.push_back(address);
         it->second.ambient = sizes[b];
@@ -148,11 +158,13 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
     }
   }
   int m = 0, k = 0;
+  std::vector<bool> one_dim;  // per dropped coordinate
   for (const double* address : order) {
     BlockInfo& info = blocks[address];
     if (info.drop && !info.constant) {
       info.offset = m;
       m += info.tangent;
+      one_dim.insert(one_dim.end(), static_cast<std::size_t>(info.tangent), info.tangent == 1);
     }
   }
   for (const double* address : order) {
@@ -172,7 +184,7 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
   std::vector<RowMajorMatrix> J_ambient;
   std::vector<double*> J_ptrs;
   std::vector<Eigen::MatrixXd> J_tangent;
-  std::vector<const BlockInfo*> term_info;
+  std::size_t first_block = 0;  // of the term in term_blocks
   for (const MarginalizationTerm& term : terms_) {
     const int rows = term.cost->num_residuals();
     const auto& sizes = term.cost->parameter_block_sizes();
@@ -180,9 +192,9 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
     J_ambient.resize(sizes.size());
     J_ptrs.resize(sizes.size());
     J_tangent.resize(sizes.size());
-    term_info.resize(sizes.size());
+    const BlockInfo* const* term_info = term_blocks.data() + first_block;
+    first_block += sizes.size();
     for (std::size_t b = 0; b < sizes.size(); ++b) {
-      term_info[b] = &blocks.at(term.parameter_blocks[b]);
       J_ambient[b].resize(rows, sizes[b]);
       J_ptrs[b] = term_info[b]->constant ? nullptr : J_ambient[b].data();
     }
@@ -205,15 +217,20 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
       const BlockInfo& ia = *term_info[a];
       if (ia.constant) continue;
       g.segment(ia.offset, ia.tangent).noalias() += J_tangent[a].transpose() * r;
-      for (std::size_t c = 0; c < sizes.size(); ++c) {
+      // The upper triangle only (block rows before block columns); mirrored below.
+      for (std::size_t c = a; c < sizes.size(); ++c) {
         const BlockInfo& ic = *term_info[c];
         if (ic.constant) continue;
-        H.block(ia.offset, ic.offset, ia.tangent, ic.tangent).noalias() +=
-            J_tangent[a].transpose() * J_tangent[c];
+        const bool upper = ia.offset <= ic.offset;
+        const BlockInfo& row = upper ? ia : ic;
+        const BlockInfo& col = upper ? ic : ia;
+        H.block(row.offset, col.offset, row.tangent, col.tangent).noalias() +=
+            J_tangent[upper ? a : c].transpose() * J_tangent[upper ? c : a];
       }
     }
   }
-  const SchurComplement schur = eliminate(H, g, m, eigenvalue_threshold);
+  H.triangularView<Eigen::StrictlyLower>() = H.transpose();
+  const SchurComplement schur = eliminate(H, g, m, eigenvalue_threshold, one_dim);
   const Eigen::MatrixXd& H_star = schur.H;
   const Eigen::VectorXd& b_star = schur.b;
 

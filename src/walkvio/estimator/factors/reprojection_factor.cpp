@@ -43,17 +43,22 @@ bool reprojectionResidual(const FeatureObservationPair& obs, const Se3& T_w_bi, 
   // Pose j: P_bj = Exp(-dth) R_bj_w (P_w - p_j - dp).
   J->pose_j.leftCols<3>() = D * (-R_o_b * R_bj_w);
   J->pose_j.rightCols<3>() = D * R_o_b * hat(P_bj);
-  // Anchor camera: P_bi = R_b_ca Exp(dth) P_a + t_b_ca + dt.
-  J->cam_a.leftCols<3>() = D * R_o_bi;
-  J->cam_a.rightCols<3>() = D * (-R_o_bi * R_b_ca * hat(P_a));
-  // Observing camera: P_o = Exp(-dth) R_o_b (P_bj - t_b_co - dt).
-  J->cam_o.leftCols<3>() = D * (-R_o_b);
-  J->cam_o.rightCols<3>() = D * hat(P_o);
+  const Eigen::Matrix<double, 2, 3> D_R_o_ca = D * (R_o_bi * R_b_ca);  // d r / d P_a
+  if (J->want_cameras) {
+    // Anchor camera: P_bi = R_b_ca Exp(dth) P_a + t_b_ca + dt.
+    J->cam_a.leftCols<3>() = D * R_o_bi;
+    J->cam_a.rightCols<3>() = -D_R_o_ca * hat(P_a);
+    // Observing camera: P_o = Exp(-dth) R_o_b (P_bj - t_b_co - dt).
+    J->cam_o.leftCols<3>() = D * (-R_o_b);
+    J->cam_o.rightCols<3>() = D * hat(P_o);
+  }
   // Inverse depth: dP_a/dlambda = -x_i / lambda^2.
-  J->inverse_depth = D * (R_o_bi * R_b_ca * (-x_i / (lambda * lambda)));
-  // Time offset: dx_i/dtd = -vel_i (through P_a), dx_j/dtd = -vel_j (enters r with a minus).
-  const Eigen::Vector3d dxi_dtd(-obs.velocity_i.x(), -obs.velocity_i.y(), 0.0);
-  J->td = D * (R_o_bi * R_b_ca * (dxi_dtd / lambda)) + obs.sqrt_information * obs.velocity_j;
+  J->inverse_depth = D_R_o_ca * (-x_i / (lambda * lambda));
+  if (J->want_td) {
+    // Time offset: dx_i/dtd = -vel_i (through P_a), dx_j/dtd = -vel_j (enters r with a minus).
+    const Eigen::Vector3d dxi_dtd(-obs.velocity_i.x(), -obs.velocity_i.y(), 0.0);
+    J->td = D_R_o_ca * (dxi_dtd / lambda) + obs.sqrt_information * obs.velocity_j;
+  }
   return true;
 }
 
@@ -76,6 +81,8 @@ bool ReprojectionTwoFrameOneCamFactor::Evaluate(double const* const* parameters,
   const Se3 T_b_c = poseFromParameters(parameters[2]);
   Eigen::Vector2d r;
   ReprojectionJacobians J;
+  J.want_cameras = jacobians != nullptr && jacobians[2] != nullptr;
+  J.want_td = jacobians != nullptr && jacobians[4] != nullptr;
   if (!reprojectionResidual(obs_, T_w_bi, T_w_bj, T_b_c, T_b_c, parameters[3][0], parameters[4][0],
                             &r, jacobians != nullptr ? &J : nullptr)) {
     return false;
@@ -84,7 +91,7 @@ bool ReprojectionTwoFrameOneCamFactor::Evaluate(double const* const* parameters,
   if (jacobians == nullptr) return true;
   writePose(J.pose_i, T_w_bi, jacobians[0]);
   writePose(J.pose_j, T_w_bj, jacobians[1]);
-  writePose(J.cam_a + J.cam_o, T_b_c, jacobians[2]);
+  if (jacobians[2] != nullptr) writePose(J.cam_a + J.cam_o, T_b_c, jacobians[2]);
   writeVector(J.inverse_depth, jacobians[3]);
   writeVector(J.td, jacobians[4]);
   return true;
@@ -98,6 +105,8 @@ bool ReprojectionTwoFrameTwoCamFactor::Evaluate(double const* const* parameters,
   const Se3 T_b_co = poseFromParameters(parameters[3]);
   Eigen::Vector2d r;
   ReprojectionJacobians J;
+  J.want_cameras = jacobians != nullptr && (jacobians[2] != nullptr || jacobians[3] != nullptr);
+  J.want_td = jacobians != nullptr && jacobians[5] != nullptr;
   if (!reprojectionResidual(obs_, T_w_bi, T_w_bj, T_b_ca, T_b_co, parameters[4][0],
                             parameters[5][0], &r, jacobians != nullptr ? &J : nullptr)) {
     return false;
@@ -119,6 +128,8 @@ bool ReprojectionOneFrameTwoCamFactor::Evaluate(double const* const* parameters,
   const Se3 T_b_co = poseFromParameters(parameters[1]);
   Eigen::Vector2d r;
   ReprojectionJacobians J;
+  J.want_cameras = jacobians != nullptr && (jacobians[0] != nullptr || jacobians[1] != nullptr);
+  J.want_td = jacobians != nullptr && jacobians[3] != nullptr;
   if (!reprojectionResidual(obs_, Se3(), Se3(), T_b_ca, T_b_co, parameters[2][0], parameters[3][0],
                             &r, jacobians != nullptr ? &J : nullptr)) {
     return false;

@@ -34,8 +34,11 @@ struct FeatureObservationPair {
   Eigen::Matrix2d sqrt_information = Eigen::Matrix2d::Identity();  ///< e.g. (focal / sigma_px) I
 };
 
-/// Jacobians of the weighted residual w.r.t. the tangent of each block.
+/// Jacobians of the weighted residual w.r.t. the tangent of each block. The extrinsics' and
+/// td's are computed only when asked for (both are constant unless estimated online).
 struct ReprojectionJacobians {
+  bool want_cameras = true;
+  bool want_td = true;
   Eigen::Matrix<double, 2, 6> pose_i;
   Eigen::Matrix<double, 2, 6> pose_j;
   Eigen::Matrix<double, 2, 6> cam_a;
