@@ -39,16 +39,21 @@ function(walkvio_add_library module)
   walkvio_target_settings(${target})
 endfunction()
 
-# walkvio_add_test(<name> SOURCES ... DEPS ...): one GoogleTest executable, registered with CTest.
-# Tests run from the source tree's tests/ folder so fixtures are found at ../shared relative to
-# the repository root (WALKVIO_SHARED_DIR overrides).
+# walkvio_add_test(<name> SOURCES ... DEPS ... [COST seconds]): one GoogleTest executable,
+# registered with CTest. Tests run from the source tree's tests/ folder so fixtures are found at
+# ../shared relative to the repository root (WALKVIO_SHARED_DIR overrides). COST (about a test's
+# seconds in the sanitized CI build) makes ctest start the long ones first, so that -j2 does not
+# end on one long test with a core idle.
 function(walkvio_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;DEPS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     WALKVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   walkvio_target_settings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "WALKVIO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES ENVIRONMENT "WALKVIO_SOURCE_DIR=${PROJECT_SOURCE_DIR}" COST ${ARG_COST})
 endfunction()

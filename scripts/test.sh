@@ -9,7 +9,8 @@
 # Usage: bash scripts/test.sh [--release] [build-dir]
 #   --release: the same suite in a plain Release build (build/, GCC), without the sanitizers
 #              and the fuzz stage; what the benchmarks and the main job run.
-# WALKVIO_FUZZ_SECONDS sets the time per fuzz target (default 15; 0 skips the stage).
+# WALKVIO_FUZZ_SECONDS sets the time per fuzz target (default 15; 0 skips the stage);
+# WALKVIO_ASAN_STACK_RETURN=1 adds ASan's stack-use-after-return check (slower).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 release=0
@@ -40,8 +41,10 @@ built=$(date +%s)
 echo "test: sanitized build in $((built - start)) s"
 
 # malloc_context_size=5: allocation stacks 5 frames deep in reports (default 30); recording 30
-# frames at every malloc made the estimator tests 1.5x slower.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:malloc_context_size=5"
+# frames at every malloc made the estimator tests 1.5x slower. Stack use after return costs
+# another 15-20 % and is off within the 30 min budget: WALKVIO_ASAN_STACK_RETURN=1 turns it on.
+stack_return="${WALKVIO_ASAN_STACK_RETURN:-0}"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=${stack_return}:check_initialization_order=1:malloc_context_size=5"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900

@@ -6,16 +6,18 @@ add_test(NAME cli_eval_fixture
           ${PROJECT_SOURCE_DIR}/../shared/fixtures/rpg_euroc_mh04)
 set_tests_properties(cli_eval_fixture PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.sh $<TARGET_FILE:walkvio>)
-set_tests_properties(cli_bench PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 300 COST 75)
 add_test(NAME cli_leg_modes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_leg_modes.sh $<TARGET_FILE:walkvio>
           ${PROJECT_SOURCE_DIR}/../shared/fixtures/go2_mujoco_sim)
+# COST: about the seconds in the sanitized CI build; ctest -j2 starts the long tests first.
+set_tests_properties(cli_leg_modes PROPERTIES COST 125)
 add_test(NAME cli_faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TARGET_FILE:walkvio>)
-set_tests_properties(cli_faults PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_faults PROPERTIES TIMEOUT 600 COST 160)
 add_test(NAME cli_recovery
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_recovery.sh $<TARGET_FILE:walkvio>)
-set_tests_properties(cli_recovery PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_recovery PROPERTIES TIMEOUT 600 COST 150)
 walkvio_add_test(test_bench_aggregate
   SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
   DEPS walkvio::eval walkvio::estimator walkvio::io)
