@@ -214,6 +214,10 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
   EXPECT_THROW(loadEstimatorConfig(writeConfig("vins_hang.yaml", "%YAML:1.0\n  a: 1\n-   -\n"),
                                    o2, t2),
                ParseError);
+  // Found by fuzzing: OpenCV 4.6's reader looped forever on a malformed directive.
+  EXPECT_THROW(loadEstimatorConfig(writeConfig("vins_directive.yaml", "%YAML:1.nullrue\n  a: 1\n"),
+                                   o2, t2),
+               ParseError);
 }
 
 }  // namespace

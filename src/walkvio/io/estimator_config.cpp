@@ -365,10 +365,22 @@ ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o
   // OpenCV 4.6's YAML reader loops forever on some block sequences (found by fuzzing:
   // "%YAML:1.0\n  a: 1\n-   -\n"). VINS-Fusion configs have none (matrices use flow style
   // [ ... ]), so a "- " item is refused before OpenCV sees the file.
+  // It also loops forever on a malformed directive (fuzzing: "%YAML:1.nullrue"): the first line
+  // must be "%YAML:1.<digits>" (or "%YAML 1.<digits>") and nothing else but trailing blanks.
   {
     std::ifstream in(path);
     std::string line;
-    for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::getline(in, line);
+    std::size_t end = line.find_last_not_of(" \t\r");
+    const std::string directive = end == std::string::npos ? "" : line.substr(0, end + 1);
+    const bool well_formed =
+        directive.size() > 8 && (directive.compare(0, 8, "%YAML:1.") == 0 ||
+                                 directive.compare(0, 8, "%YAML 1.") == 0) &&
+        directive.find_first_not_of("0123456789", 8) == std::string::npos;
+    if (!well_formed) {
+      throw ParseError(path, 1, "malformed YAML directive (expected \"%YAML:1.0\")");
+    }
+    for (std::size_t number = 2; std::getline(in, line); ++number) {
       const std::size_t k = line.find_first_not_of(" \t");
       if (k != std::string::npos && line[k] == '-' &&
           (k + 1 == line.size() || line[k + 1] == ' ' || line[k + 1] == '\t' ||
