@@ -5,6 +5,8 @@
 # (the inputs found are kept in <build>/corpus/<target>/).
 # Fails on any crash, leak, timeout or out-of-memory input and prints the reproducer's path.
 # Usage: bash scripts/fuzz.sh [seconds-per-target] [target ...]   (default 60 s, every target)
+# WALKVIO_FUZZ_RUNS=N replaces the time budget by N inputs per target from the fixed seed
+# WALKVIO_FUZZ_SEED (default 1): the same inputs on every machine, as CI needs (scripts/test.sh).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -26,7 +28,14 @@ if ! grep -q "^WALKVIO_FUZZ:BOOL=ON" "$build/CMakeCache.txt" 2>/dev/null; then
     || { cat "$build/configure.log"; echo "fuzz: configure failed"; exit 1; }
 fi
 cmake --build "$build" -j "$jobs" --target "${targets[@]}" || { echo "fuzz: build failed"; exit 1; }
-echo "fuzz: built ${#targets[@]} targets in $(( $(date +%s) - start )) s; ${seconds} s each"
+runs="${WALKVIO_FUZZ_RUNS:-}"
+if [ -n "$runs" ]; then
+  budget="-runs=$runs -seed=${WALKVIO_FUZZ_SEED:-1}"
+  echo "fuzz: built ${#targets[@]} targets in $(( $(date +%s) - start )) s; $runs inputs each, seed ${WALKVIO_FUZZ_SEED:-1}"
+else
+  budget="-max_total_time=$seconds"
+  echo "fuzz: built ${#targets[@]} targets in $(( $(date +%s) - start )) s; ${seconds} s each"
+fi
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
@@ -34,7 +43,8 @@ run_one() {  # run_one <target>: fuzz it; exit status 0 when nothing was found
   local target="$1" name="${1#fuzz_}"
   local artifacts="$build/artifacts/$name/" corpus="$build/corpus/$name"
   rm -rf "$artifacts"; mkdir -p "$artifacts" "$corpus"
-  "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  # shellcheck disable=SC2086  # $budget is two flags
+  "$build/tests/fuzz/$target" $budget -timeout=10 -rss_limit_mb=2048 \
     -max_len=4096 -print_final_stats=1 -artifact_prefix="$artifacts" \
     "$corpus" "tests/fuzz/corpus/$name" > "$build/artifacts/$name.log" 2>&1
   local code=$?
@@ -51,7 +61,7 @@ run_one() {  # run_one <target>: fuzz it; exit status 0 when nothing was found
   echo "ok   $target: ${execs:-?} inputs, corpus $(ls "$corpus" | wc -l) files"
 }
 export -f run_one
-export build seconds
+export build budget
 status=0
 printf '%s\n' "${targets[@]}" | xargs -P 2 -I{} bash -c 'run_one {}' || status=1
 echo "fuzz: $([ $status -eq 0 ] && echo "all ${#targets[@]} targets clean" || echo "FOUND PROBLEMS") in $(( $(date +%s) - start )) s"

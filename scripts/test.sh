@@ -4,12 +4,15 @@
 #      AddressSanitizer and UBSan (-O2 -g1 -DNDEBUG, CMake's RelWithDebInfo with line tables only;
 #      any report fails the test that raised it) in build-ci; the benchmarks are left out;
 #   2. the whole ctest suite in it (with the ROS1 tests when the ROS libraries are installed);
-#   3. every text parser fuzzed for a bounded time from its seed corpus (libFuzzer; the fuzz
-#      targets come from the same build; any crash, leak or timeout fails).
+#   3. every text parser fuzzed from its seed corpus for a fixed number of inputs from a fixed
+#      seed (libFuzzer; the fuzz targets come from the same build; any crash, leak or timeout
+#      fails). Fixed, so that CI judges the change and not the luck of a time-bounded search:
+#      open-ended fuzzing is `bash scripts/fuzz.sh <seconds>`, and what it finds becomes a seed.
 # Usage: bash scripts/test.sh [--release] [build-dir]
 #   --release: the same suite in a plain Release build (build/, GCC), without the sanitizers
 #              and the fuzz stage; what the benchmarks and the main job run.
-# WALKVIO_FUZZ_SECONDS sets the time per fuzz target (default 15; 0 skips the stage);
+# WALKVIO_FUZZ_RUNS sets the inputs per fuzz target (default 25000, seed WALKVIO_FUZZ_SEED=1;
+# 0 skips the stage);
 # WALKVIO_ASAN_STACK_RETURN=1 adds ASan's stack-use-after-return check (slower).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,8 +54,8 @@ ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900
 tested=$(date +%s)
 echo "test: whole suite clean under ASan + UBSan in $((tested - built)) s"
 
-fuzz_seconds="${WALKVIO_FUZZ_SECONDS:-15}"
-if [ "$fuzz_seconds" -gt 0 ]; then
-  WALKVIO_FUZZ_BUILD="$build" bash scripts/fuzz.sh "$fuzz_seconds"
+fuzz_runs="${WALKVIO_FUZZ_RUNS:-25000}"
+if [ "$fuzz_runs" -gt 0 ]; then
+  WALKVIO_FUZZ_BUILD="$build" WALKVIO_FUZZ_RUNS="$fuzz_runs" bash scripts/fuzz.sh
 fi
 echo "test: all stages passed in $(( $(date +%s) - start )) s"

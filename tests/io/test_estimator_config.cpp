@@ -203,6 +203,11 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
                                 "   dt: d\n   data: [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n"),
                     "body_T_cam1");
   expectConfigError(writeConfig("vins_nan.yaml", "%YAML:1.0\ntd: .nan\n"), "td");
+  // Found by fuzzing: a count beyond int's range was cast to int (undefined behaviour).
+  expectConfigError(writeConfig("vins_huge.yaml", "%YAML:1.0\nmin_dist: 1e300\n"), "min_dist");
+  expectConfigError(writeConfig("vins_fraction.yaml", "%YAML:1.0\nmax_cnt: 150.5\n"), "max_cnt");
+  expectConfigError(writeConfig("vins_iters.yaml", "%YAML:1.0\nmax_num_iterations: -3e9\n"),
+                    "max_num_iterations");
   // Found by fuzzing: OpenCV threw cv::Exception while the root (a sequence) was walked.
   estimator::EstimatorOptions o2;
   vision::TrackerOptions t2;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <set>
@@ -286,6 +287,15 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
     if (!std::isfinite(value)) throw ConfigError(path, key, "expected a finite number");
     return value;
   };
+  // A count or pixel distance: a whole number in int's range (the cast of anything else is UB).
+  const auto integer = [&](const cv::FileNode& n, const std::string& key) {
+    const double value = number(n, key);
+    if (value != std::floor(value) || value < std::numeric_limits<int>::min() ||
+        value > std::numeric_limits<int>::max()) {
+      throw ConfigError(path, key, "expected a whole number in int range");
+    }
+    return static_cast<int>(value);
+  };
   const auto matrix = [&](const cv::FileNode& n, const std::string& key) {
     // Checked before decoding: OpenCV allocates whatever rows x cols says.
     if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || static_cast<int>(n["rows"]) != 4 ||
@@ -314,9 +324,9 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
     const std::string key = n.name();
     if (ignoredVinsKeys().count(key)) continue;
     if (key == "max_cnt")
-      t.max_cnt = static_cast<int>(number(n, key));
+      t.max_cnt = integer(n, key);
     else if (key == "min_dist")
-      t.min_dist = static_cast<int>(number(n, key));
+      t.min_dist = integer(n, key);
     else if (key == "F_threshold")
       t.F_threshold = number(n, key);
     else if (key == "flow_back")
@@ -326,7 +336,7 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
     else if (key == "max_solver_time")
       o.solver.max_solver_time_s = number(n, key);
     else if (key == "max_num_iterations")
-      o.solver.max_num_iterations = static_cast<int>(number(n, key));
+      o.solver.max_num_iterations = integer(n, key);
     else if (key == "keyframe_parallax")
       o.keyframe.min_parallax_px = number(n, key);
     else if (key == "acc_n")

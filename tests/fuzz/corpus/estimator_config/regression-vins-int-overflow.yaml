@@ -1,0 +1,2 @@
+%YAML:1.0
+min_dist: 1e300
