@@ -215,10 +215,9 @@ TEST(EstimatorConfig, ReadsVinsFusionFiles) {
       "vins_seq.yaml", std::string("%YAML:1.0t\xf2\xff\xff\xff\n-   a: [1, 0, 0, 0.1, 0, 1, 0, 0, 0, 0, 1, "
                                    "0, 0, 0, 0, 1]\n"));
   EXPECT_THROW(loadEstimatorConfig(seq, o2, t2), ParseError);
-  // Found by fuzzing: OpenCV 4.6's reader looped forever on this block sequence.
-  EXPECT_THROW(loadEstimatorConfig(writeConfig("vins_hang.yaml", "%YAML:1.0\n  a: 1\n-   -\n"),
-                                   o2, t2),
-               ParseError);
+  // Found by fuzzing: OpenCV 4.6's reader looped forever on this block sequence. yaml-cpp reads
+  // the map {a: 1}, whose key is then unknown.
+  expectConfigError(writeConfig("vins_hang.yaml", "%YAML:1.0\n  a: 1\n-   -\n"), "a");
   // Found by fuzzing: OpenCV 4.6's reader looped forever on a malformed directive.
   EXPECT_THROW(loadEstimatorConfig(writeConfig("vins_directive.yaml", "%YAML:1.nullrue\n  a: 1\n"),
                                    o2, t2),

@@ -190,5 +190,24 @@ TEST(VinsCameraYaml, ErrorsNameTheFileAndKey) {
                ParseError);
 }
 
+TEST(VinsCameraYaml, RefusesAMalformedDirectiveOnLineOne) {
+  // Found by fuzzing (fuzz_sensor_yaml, timeout): cv::FileStorage looped forever on a directive
+  // run into the next key. The file is now read by yaml-cpp and the directive checked first.
+  std::string text = kVinsKannalaBrandt;
+  text.replace(0, text.find('\n') + 1, "%YAML:1.0jection_parameters:\n");
+  try {
+    readVinsCameraYaml(writeFile("vins_d", "d.yaml", text).string());
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.yaml:1: malformed YAML directive"), std::string::npos)
+        << e.what();
+  }
+  // The standard form of the directive is accepted too.
+  text = kVinsKannalaBrandt;
+  text.replace(0, text.find('\n') + 1, "%YAML 1.2\n");
+  EXPECT_DOUBLE_EQ(readVinsCameraYaml(writeFile("vins_d", "s.yaml", text).string()).intrinsics.fx,
+                   286.2);
+}
+
 }  // namespace
 }  // namespace walkvio::io

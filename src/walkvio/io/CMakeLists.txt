@@ -6,6 +6,7 @@ walkvio_add_library(io
     trajectory_io.cpp
     imu_csv.cpp
     camera_yaml.cpp
+    opencv_yaml.cpp
     euroc_images.cpp
     robot_config_yaml.cpp
     motion_profile_yaml.cpp

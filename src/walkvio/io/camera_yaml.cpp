@@ -4,39 +4,20 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <opencv2/core.hpp>
-#include <sstream>
 #include <vector>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/io/opencv_yaml.hpp"
 
 namespace walkvio::io {
 namespace {
 
 constexpr double kRigidTolerance = 1e-6;  // |R^T R - I| and the bottom row of T_BS
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-/// OpenCV writes "%YAML:1.0" as the first line; YAML 1.2 parsers reject it. Blank it out (the
-/// line count stays, so yaml-cpp's line numbers still match the file).
-std::string dropOpenCvDirective(std::string text) {
-  if (text.rfind("%YAML:", 0) == 0) {
-    const std::size_t end = text.find('\n');
-    text.erase(0, end == std::string::npos ? text.size() : end);
-  }
-  return text;
-}
-
-class EurocReader {
+// yaml-cpp access naming file and key in every error (EuRoC and VINS-Fusion files).
+class YamlReader {
  public:
-  explicit EurocReader(std::string file) : file_(std::move(file)) {}
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw ConfigError(file_, key, what);
@@ -114,7 +95,7 @@ class EurocReader {
   std::string file_;
 };
 
-vision::DistortionModel eurocDistortion(const EurocReader& reader, const std::string& name) {
+vision::DistortionModel eurocDistortion(const YamlReader& reader, const std::string& name) {
   if (name == "radial-tangential" || name == "radtan") {
     return vision::DistortionModel::kRadialTangential;
   }
@@ -123,56 +104,6 @@ vision::DistortionModel eurocDistortion(const EurocReader& reader, const std::st
   reader.fail("distortion_model",
               "unsupported model '" + name + "' (radial-tangential, equidistant or none)");
 }
-
-// cv::FileStorage access for VINS-Fusion files, naming file and key in every error.
-class VinsReader {
- public:
-  explicit VinsReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(file_, key, what);
-  }
-
-  cv::FileNode require(const cv::FileNode& map, const std::string& prefix,
-                       const std::string& name) const {
-    const cv::FileNode node = map[name];
-    if (node.empty() || node.isNone()) fail(join(prefix, name), "missing key");
-    return node;
-  }
-
-  double number(const cv::FileNode& map, const std::string& prefix, const std::string& name) const {
-    const cv::FileNode node = require(map, prefix, name);
-    if (!node.isReal() && !node.isInt()) fail(join(prefix, name), "expected a number");
-    const double value = node.real();
-    if (!std::isfinite(value)) fail(join(prefix, name), "expected a finite number");
-    return value;
-  }
-
-  int integer(const cv::FileNode& map, const std::string& name) const {
-    const cv::FileNode node = require(map, "", name);
-    if (!node.isInt()) fail(name, "expected an integer");
-    return static_cast<int>(node);
-  }
-
-  std::string string(const cv::FileNode& map, const std::string& name) const {
-    const cv::FileNode node = require(map, "", name);
-    if (!node.isString()) fail(name, "expected a string");
-    return node.string();
-  }
-
-  cv::FileNode group(const cv::FileNode& map, const std::string& name) const {
-    const cv::FileNode node = require(map, "", name);
-    if (!node.isMap()) fail(name, "expected a map");
-    return node;
-  }
-
- private:
-  static std::string join(const std::string& prefix, const std::string& name) {
-    return prefix.empty() ? name : prefix + "." + name;
-  }
-
-  std::string file_;
-};
 
 vision::CameraModel checkedModel(const std::string& path, const vision::CameraIntrinsics& k,
                                  const std::string& key) {
@@ -186,15 +117,8 @@ vision::CameraModel checkedModel(const std::string& path, const vision::CameraIn
 }  // namespace
 
 vision::CameraCalibration readEurocCameraYaml(const std::string& path) {
-  const std::string text = dropOpenCvDirective(readText(path));
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
-  const EurocReader reader(path);
-  if (!root.IsMap()) throw ParseError(path, "expected a YAML map at the top level");
+  const YAML::Node root = loadOpenCvYaml(path);
+  const YamlReader reader(path);
 
   vision::CameraCalibration calibration;
   calibration.name = std::filesystem::path(path).parent_path().filename().string();
@@ -226,47 +150,50 @@ vision::CameraCalibration readEurocCameraYaml(const std::string& path) {
 }
 
 vision::CameraCalibration readVinsCameraYaml(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw ParseError(path, "cannot open file");
-  cv::FileStorage storage;
-  try {
-    storage.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw ParseError(path, "not a readable OpenCV YAML file: " + e.msg);
-  } catch (const std::exception& e) {  // OpenCV's parser also lets std::length_error out
-    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
-  }
-  if (!storage.isOpened()) throw ParseError(path, "not a readable OpenCV YAML file");
-  const VinsReader reader(path);
-  const cv::FileNode root = storage.root();
+  const YAML::Node root = loadOpenCvYaml(path);
+  const YamlReader reader(path);
+  const auto group = [&](const std::string& name) {
+    const YAML::Node node = reader.require(root, name);
+    if (!node.IsMap()) reader.fail(name, "expected a map");
+    return node;
+  };
+  // group.name as a number; errors name "group.name".
+  const auto number = [&](const YAML::Node& map, const std::string& group_name,
+                          const std::string& name) {
+    const std::string key = group_name + "." + name;
+    const YAML::Node node = map[name];
+    if (!node) reader.fail(key, "missing key");
+    return reader.number(node, key);
+  };
 
   vision::CameraCalibration calibration;
   calibration.name = reader.string(root, "camera_name");
   vision::CameraIntrinsics& k = calibration.intrinsics;
-  k.width = reader.integer(root, "image_width");
-  k.height = reader.integer(root, "image_height");
+  k.width = reader.integer(reader.require(root, "image_width"), "image_width");
+  k.height = reader.integer(reader.require(root, "image_height"), "image_height");
   const std::string model = reader.string(root, "model_type");
   if (model == "PINHOLE") {
-    const cv::FileNode distortion = reader.group(root, "distortion_parameters");
-    const cv::FileNode projection = reader.group(root, "projection_parameters");
     const std::string d = "distortion_parameters";
     const std::string p = "projection_parameters";
+    const YAML::Node distortion = group(d);
+    const YAML::Node projection = group(p);
     k.model = vision::DistortionModel::kRadialTangential;
-    k.distortion = {reader.number(distortion, d, "k1"), reader.number(distortion, d, "k2"),
-                    reader.number(distortion, d, "p1"), reader.number(distortion, d, "p2")};
-    k.fx = reader.number(projection, p, "fx");
-    k.fy = reader.number(projection, p, "fy");
-    k.cx = reader.number(projection, p, "cx");
-    k.cy = reader.number(projection, p, "cy");
+    k.distortion = {number(distortion, d, "k1"), number(distortion, d, "k2"),
+                    number(distortion, d, "p1"), number(distortion, d, "p2")};
+    k.fx = number(projection, p, "fx");
+    k.fy = number(projection, p, "fy");
+    k.cx = number(projection, p, "cx");
+    k.cy = number(projection, p, "cy");
   } else if (model == "KANNALA_BRANDT") {
-    const cv::FileNode projection = reader.group(root, "projection_parameters");
     const std::string p = "projection_parameters";
+    const YAML::Node projection = group(p);
     k.model = vision::DistortionModel::kEquidistant;
-    k.distortion = {reader.number(projection, p, "k2"), reader.number(projection, p, "k3"),
-                    reader.number(projection, p, "k4"), reader.number(projection, p, "k5")};
-    k.fx = reader.number(projection, p, "mu");
-    k.fy = reader.number(projection, p, "mv");
-    k.cx = reader.number(projection, p, "u0");
-    k.cy = reader.number(projection, p, "v0");
+    k.distortion = {number(projection, p, "k2"), number(projection, p, "k3"),
+                    number(projection, p, "k4"), number(projection, p, "k5")};
+    k.fx = number(projection, p, "mu");
+    k.fy = number(projection, p, "mv");
+    k.cx = number(projection, p, "u0");
+    k.cy = number(projection, p, "v0");
   } else {
     reader.fail("model_type", "unsupported model '" + model + "' (PINHOLE or KANNALA_BRANDT)");
   }

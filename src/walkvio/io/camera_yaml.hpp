@@ -1,12 +1,14 @@
 #pragma once
 // Camera calibration files -> walkvio::vision::CameraCalibration.
 //
-// EuRoC / ASL sensor.yaml (OpenCV's "%YAML:1.0" directive on the first line is skipped):
+// Both are read with yaml-cpp after the OpenCV "%YAML:1.0" first line is checked and blanked
+// (io::loadOpenCvYaml).
+// EuRoC / ASL sensor.yaml:
 //   T_BS: {cols: 4, rows: 4, data: [16 numbers, row major]}    T_body_cam (sensor S in body B)
 //   rate_hz, resolution: [width, height], camera_model: pinhole,
 //   intrinsics: [fu, fv, cu, cv], distortion_model: radial-tangential | equidistant,
 //   distortion_coefficients: [k1, k2, p1, p2] or [k1, k2, k3, k4]
-// VINS-Fusion (camodocal) calibration, read with cv::FileStorage:
+// VINS-Fusion (camodocal) calibration:
 //   model_type: PINHOLE | KANNALA_BRANDT, camera_name, image_width, image_height,
 //   PINHOLE:        distortion_parameters {k1, k2, p1, p2}, projection_parameters {fx, fy, cx, cy}
 //   KANNALA_BRANDT: projection_parameters {k2, k3, k4, k5, mu, mv, u0, v0}

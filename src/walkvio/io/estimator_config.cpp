@@ -5,11 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <opencv2/core.hpp>
-#include <opencv2/core/eigen.hpp>
 #include <set>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/io/opencv_yaml.hpp"
 #include "walkvio/io/yaml_key.hpp"
 
 namespace walkvio::io {
@@ -269,26 +268,22 @@ void setVinsImuNoise(estimator::EstimatorOptions& o, double& density, double val
   o.gyro_noise_inflation = 1.0;
 }
 
-ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptions& o,
-                              vision::TrackerOptions& t) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
-  } catch (const std::exception& e) {  // OpenCV's parser also lets std::length_error out
-    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
-  }
-  if (!fs.isOpened()) throw ParseError(path, "cannot open file");
+/// A VINS-Fusion config (OpenCV's YAML dialect, read by yaml-cpp): the keys walk-vio knows are
+/// applied, its ROS and output keys ignored, any other key is a ConfigError.
+ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
+                         vision::TrackerOptions& t) {
+  const YAML::Node root = loadOpenCvYaml(path);
   ConfigOverrides overrides;
-  const auto number = [&](const cv::FileNode& n, const std::string& key) {
-    if (!n.isReal() && !n.isInt()) throw ConfigError(path, key, "expected a number");
-    const double value = static_cast<double>(n);
+  const auto number = [&](const YAML::Node& n, const std::string& key) {
+    double value = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, value)) {
+      throw ConfigError(path, key, "expected a number");
+    }
     if (!std::isfinite(value)) throw ConfigError(path, key, "expected a finite number");
     return value;
   };
   // A count or pixel distance: a whole number in int's range (the cast of anything else is UB).
-  const auto integer = [&](const cv::FileNode& n, const std::string& key) {
+  const auto integer = [&](const YAML::Node& n, const std::string& key) {
     const double value = number(n, key);
     if (value != std::floor(value) || value < std::numeric_limits<int>::min() ||
         value > std::numeric_limits<int>::max()) {
@@ -296,32 +291,32 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
     }
     return static_cast<int>(value);
   };
-  const auto matrix = [&](const cv::FileNode& n, const std::string& key) {
-    // Checked before decoding: OpenCV allocates whatever rows x cols says.
-    if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || static_cast<int>(n["rows"]) != 4 ||
-        static_cast<int>(n["cols"]) != 4) {
+  // An !!opencv-matrix {rows: 4, cols: 4, dt: d, data: [16 numbers]} holding a rigid transform
+  // (the tolerance is loose: VINS-Fusion's configs print rotations to a few digits).
+  const auto matrix = [&](const YAML::Node& n, const std::string& key) {
+    if (!n.IsMap() || !n["rows"] || !n["cols"] || integer(n["rows"], key + ".rows") != 4 ||
+        integer(n["cols"], key + ".cols") != 4) {
       throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
     }
-    cv::Mat m;
-    try {
-      n >> m;  // OpenCV asserts on a malformed !!opencv-matrix (no data, wrong count, ...)
-    } catch (const cv::Exception& e) {
-      throw ConfigError(path, key, "not a valid opencv-matrix: " + e.msg);
-    }
-    if (m.rows != 4 || m.cols != 4 || m.channels() != 1) {
-      throw ConfigError(path, key, "expected a 4x4 opencv-matrix");
+    const YAML::Node data = n["data"];
+    if (!data || !data.IsSequence() || data.size() != 16) {
+      throw ConfigError(path, key, "not a valid opencv-matrix: expected data: [16 numbers]");
     }
     Eigen::Matrix4d T;
-    cv::cv2eigen(m, T);
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        T(r, c) = number(data[static_cast<std::size_t>(4 * r + c)], key + ".data");
+      }
+    }
     const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-    if (!T.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3 ||
-        R.determinant() < 0.0) {
+    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-3 || R.determinant() < 0.0) {
       throw ConfigError(path, key, "not a rigid transform (rotation not orthonormal)");
     }
     return Se3(R, Eigen::Vector3d(T.topRightCorner<3, 1>()));
   };
-  for (const cv::FileNode& n : fs.root()) {
-    const std::string key = n.name();
+  for (const auto& entry : root) {
+    const std::string key = yamlKeyName(entry.first, path, "");
+    const YAML::Node& n = entry.second;
     if (ignoredVinsKeys().count(key)) continue;
     if (key == "max_cnt")
       t.max_cnt = integer(n, key);
@@ -366,44 +361,6 @@ ConfigOverrides readVinsNodes(const std::string& path, estimator::EstimatorOptio
     }
   }
   return overrides;
-}
-
-/// OpenCV's FileStorage may also throw while its nodes are walked (found by fuzzing: a root that
-/// is a sequence); that is a malformed file, not a crash.
-ConfigOverrides loadVins(const std::string& path, estimator::EstimatorOptions& o,
-                         vision::TrackerOptions& t) {
-  // OpenCV 4.6's YAML reader loops forever on some block sequences (found by fuzzing:
-  // "%YAML:1.0\n  a: 1\n-   -\n"). VINS-Fusion configs have none (matrices use flow style
-  // [ ... ]), so a "- " item is refused before OpenCV sees the file.
-  // It also loops forever on a malformed directive (fuzzing: "%YAML:1.nullrue"): the first line
-  // must be "%YAML:1.<digits>" (or "%YAML 1.<digits>") and nothing else but trailing blanks.
-  {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::size_t end = line.find_last_not_of(" \t\r");
-    const std::string directive = end == std::string::npos ? "" : line.substr(0, end + 1);
-    const bool well_formed =
-        directive.size() > 8 && (directive.compare(0, 8, "%YAML:1.") == 0 ||
-                                 directive.compare(0, 8, "%YAML 1.") == 0) &&
-        directive.find_first_not_of("0123456789", 8) == std::string::npos;
-    if (!well_formed) {
-      throw ParseError(path, 1, "malformed YAML directive (expected \"%YAML:1.0\")");
-    }
-    for (std::size_t number = 2; std::getline(in, line); ++number) {
-      const std::size_t k = line.find_first_not_of(" \t");
-      if (k != std::string::npos && line[k] == '-' &&
-          (k + 1 == line.size() || line[k + 1] == ' ' || line[k + 1] == '\t' ||
-           line[k + 1] == '\r')) {
-        throw ParseError(path, number, "a block sequence item ('- '): not a VINS-Fusion config");
-      }
-    }
-  }
-  try {
-    return readVinsNodes(path, o, t);
-  } catch (const cv::Exception& e) {
-    throw ParseError(path, std::string("not a readable OpenCV YAML file: ") + e.what());
-  }
 }
 
 }  // namespace

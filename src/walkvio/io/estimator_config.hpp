@@ -4,8 +4,8 @@
 //    (EstimatorOptions, with sub-sections solver, keyframe, failure), `imu` (noise densities,
 //    overriding the dataset's imu0/sensor.yaml), `tracker` (TrackerOptions), `legs` and
 //    `pipeline` (PipelineOptions: `threaded`);
-//  - VINS-Fusion's (OpenCV FileStorage, "%YAML:1.0" first line), so its users can start from
-//  theirs:
+//  - VINS-Fusion's (OpenCV's YAML dialect, "%YAML:1.0" first line, read with yaml-cpp through
+//    io::loadOpenCvYaml), so its users can start from theirs:
 //    max_cnt, min_dist, F_threshold, flow_back, equalize, max_solver_time, max_num_iterations,
 //    keyframe_parallax, acc_n, gyr_n, acc_w, gyr_w, g_norm, use_imu, estimate_extrinsic, estimate_td, td,
 //    body_T_cam0, body_T_cam1; its ROS, output and calibration-file keys are accepted and ignored.
