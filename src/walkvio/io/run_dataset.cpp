@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <limits>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
 
@@ -230,6 +233,12 @@ RunOutput runMeasurements(const MeasurementSource& source, const RunRequest& req
   if (imu.empty()) throw InvalidArgument(source.imu_origin + ": no IMU samples");
   LegInputs legs_in;
   if (usesLegs(request.mode)) legs_in = legInputs(*source.legs, setup.contact_options);
+#if defined(__GLIBC__)
+  // The readers' text tables (364 MB for the 240001 rows of a 10-minute joint_states.csv) are
+  // freed by now, but glibc keeps the pages: hand them back before the run instead of carrying
+  // the loading peak as resident memory to the end.
+  malloc_trim(0);
+#endif
 
   std::unique_ptr<estimator::VioPipeline> pipeline;
   std::vector<TimeNs> frame_stamps;
