@@ -6,11 +6,10 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/io/opencv_yaml.hpp"
 #include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
 
@@ -80,20 +79,7 @@ std::vector<ImuSample> readEurocImu(const std::string& path, ImuReadReport* repo
 
 std::optional<imu::ImuNoise> readEurocImuNoise(const std::string& path) {
   if (!std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path);
-  std::stringstream text;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("%YAML", 0) == 0) continue;  // OpenCV's directive, not YAML 1.2
-    text << line << "\n";
-  }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw ParseError(path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
-  if (!root.IsMap()) throw ParseError(path, "expected a YAML map at the top level");
+  const YAML::Node root = loadOpenCvYaml(path);
   const auto get = [&](const char* key) {
     const YAML::Node n = root[key];
     if (!n) throw ConfigError(path, key, "missing");
