@@ -69,17 +69,17 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   foot_sigma_m: 0.001             # foot point uncertainty per end (contact geometry) [m]
   slip_sigma_m_s: 0.01            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
   loss: cauchy                    # robust loss on the whitened leg residual: none, huber, cauchy
-  loss_scale: 3.0                 # a^2 = 9 on the whitened residual: inliers (|r|^2 ~ 3) keep full weight
+  loss_scale: 3.0                 # a^2 = 9 on the unweighted whitened residual (times the weight's gain): inliers keep full weight
   gate: true                      # chi-square gate against slip (drops the foot's interval)
   gate_chi2: 11.34                # 3 dof, p = 0.99
   max_sample_gap_s: 0.05          # joint/contact samples farther apart give no factor [s]
   wait_for_data_s: 0.2            # a frame waits this long (IMU time) for late joint data [s]
   frame_rate_hz: 20.0             # leg-inertial: window frames per second
   adaptive:                       # walk-vio's weight Gamma (design 2.4)
-    gamma_form: paper             # paper: Gamma = P Lambda^1/2; principal: Lambda^1/2 P^T
-    lambda_ref_px2: 20.0          # Lambda / lambda_ref = 1 gives weight 1 [px^2]
+    gamma_form: isotropic         # isotropic: sqrt(max Lambda) I; paper: P Lambda^1/2; principal: Lambda^1/2 P^T
+    lambda_ref_px2: 1.0           # Lambda / lambda_ref = 1 gives weight 1 [px^2]; 1 = the paper's raw eigenvalues
     gamma_min: 1.0                # clamp of sqrt(Lambda / lambda_ref): legs never weaker than vio-leg
-    gamma_max: 4.0
+    gamma_max: 30.0               # large motion: sqrt(Lambda_max) ~ 24-27 on the generated NMPC walks
     min_frames: 3                 # fewer window frames with motion: Gamma = I
   contact:                        # where contacts come from
     source: flags                 # flags (contacts.csv; forces if absent), force, probability

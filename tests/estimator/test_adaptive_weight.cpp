@@ -54,6 +54,7 @@ TEST(AdaptiveWeight, GammaReproducesTheEigenDecomposition) {
   o.lambda_ref_px2 = 4.0;
   o.gamma_min = 1e-3;
   o.gamma_max = 1e3;  // no clamping
+  o.form = GammaForm::kPaper;
   const AdaptiveWeight w = computeAdaptiveWeight(motions(2, 11, 2.0, 1.0, 0.6), forwardCamera(), o);
   // P orthonormal, C = P (lambda_ref Lambda_s) P^T.
   EXPECT_LT((w.P.transpose() * w.P - Eigen::Matrix3d::Identity()).norm(), 1e-12);
@@ -70,6 +71,14 @@ TEST(AdaptiveWeight, GammaReproducesTheEigenDecomposition) {
   const AdaptiveWeight p = computeAdaptiveWeight(motions(2, 11, 2.0, 1.0, 0.6), forwardCamera(), o);
   // Principal form: Gamma^T Gamma = C / lambda_ref.
   EXPECT_LT((p.gamma.transpose() * p.gamma - p.C_body / o.lambda_ref_px2).norm(), 1e-9);
+
+  o.form = GammaForm::kIsotropic;
+  const AdaptiveWeight i = computeAdaptiveWeight(motions(2, 11, 2.0, 1.0, 0.6), forwardCamera(), o);
+  // Isotropic form: every axis gets the largest scaled eigenvalue's root.
+  EXPECT_GT(i.lambda_scaled.maxCoeff(), 1.5);
+  EXPECT_LT((i.gamma - std::sqrt(i.lambda_scaled.maxCoeff()) * Eigen::Matrix3d::Identity()).norm(),
+            1e-12);
+  EXPECT_LT((i.lambda_scaled - p.lambda_scaled).norm(), 1e-9);
 }
 
 TEST(AdaptiveWeight, LargerWalkingMotionGivesLargerWeights) {
@@ -79,8 +88,11 @@ TEST(AdaptiveWeight, LargerWalkingMotionGivesLargerWeights) {
   const AdaptiveWeight small = computeAdaptiveWeight(motions(3, 11, 0.5, 0.5, 0.0), forwardCamera(), o);
   const AdaptiveWeight large = computeAdaptiveWeight(motions(3, 11, 3.0, 3.0, 0.0), forwardCamera(), o);
   EXPECT_GT(large.lambda_scaled.tail<2>().minCoeff(), 4.0 * small.lambda_scaled.tail<2>().maxCoeff());
-  // With the default clamp [1, gamma_max]: small motion keeps the fixed weight, large raises it.
-  const AdaptiveWeightOptions d;
+  // With a clamp [1, gamma_max] and a reference above the small motion's variance: small motion
+  // keeps the fixed weight, large raises it.
+  AdaptiveWeightOptions d;
+  d.lambda_ref_px2 = 20.0;
+  d.gamma_max = 4.0;
   const AdaptiveWeight small_d = computeAdaptiveWeight(motions(3, 11, 0.5, 0.5, 0.0), forwardCamera(), d);
   const AdaptiveWeight large_d = computeAdaptiveWeight(motions(3, 11, 3.0, 3.0, 0.0), forwardCamera(), d);
   EXPECT_EQ(small_d.lambda_scaled, Eigen::Vector3d::Ones());
@@ -106,7 +118,7 @@ TEST(AdaptiveWeight, ClampsAndFallsBackToIdentity) {
 }
 
 TEST(AdaptiveWeight, GammaFormNamesRoundTrip) {
-  for (const GammaForm f : {GammaForm::kPaper, GammaForm::kPrincipal}) {
+  for (const GammaForm f : {GammaForm::kPaper, GammaForm::kPrincipal, GammaForm::kIsotropic}) {
     EXPECT_EQ(gammaFormFromString(toString(f)), f);
   }
   EXPECT_FALSE(gammaFormFromString("eigen").has_value());

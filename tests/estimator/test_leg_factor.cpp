@@ -2,6 +2,7 @@
 
 #include "random_states.hpp"
 #include "walkvio/estimator/factors/leg_factor.hpp"
+#include "walkvio/estimator/factors/robust_loss.hpp"
 #include "walkvio/estimator/jacobian_check.hpp"
 #include "walkvio/estimator/manifolds/pose_manifold.hpp"
 
@@ -73,6 +74,36 @@ TEST(LegFactor, SquareRootInformationWhitensTheCovariance) {
   Eigen::Matrix3d nan_sigma = sigma;
   nan_sigma(0, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(squareRootInformation(nan_sigma, &L));
+}
+
+TEST(LegLoss, ScaledByTheWeightGainTheLossScalesTheCostExactly) {
+  // rho_{a g}(g^2 s) = g^2 rho_a(s): inliers and outliers are told apart on the unweighted
+  // whitened residual, whatever the weight (robust_loss.hpp).
+  EXPECT_NEAR(weightGain(Eigen::Matrix3d::Identity()), 1.0, 1e-15);
+  EXPECT_NEAR(weightGain(7.0 * Eigen::Matrix3d::Identity()), 7.0, 1e-14);
+  const double a = 3.0;
+  for (const RobustLoss kind : {RobustLoss::kHuber, RobustLoss::kCauchy}) {
+    const auto unweighted = makeRobustLoss(kind, a);
+    ASSERT_TRUE(unweighted);
+    for (const double g : {0.5, 3.0, 20.0}) {
+      const auto weighted = makeRobustLoss(kind, a * g);
+      for (const double s : {0.1, 3.0, 9.0, 50.0, 1e4}) {
+        double rho[3], rho_w[3];
+        unweighted->Evaluate(s, rho);
+        weighted->Evaluate(g * g * s, rho_w);
+        EXPECT_NEAR(rho_w[0], g * g * rho[0], 1e-9 * g * g * rho[0]) << "g " << g << " s " << s;
+        // The effective weight of the residual, rho'(g^2 s) g^2, is g^2 rho'(s): the loss does
+        // not undo the weight.
+        EXPECT_NEAR(rho_w[1], rho[1], 1e-12) << "g " << g << " s " << s;
+      }
+    }
+  }
+  // A weight of 10 against a fixed scale: an inlier (s = 3) would keep only 3 % of its weight.
+  const auto fixed = makeRobustLoss(RobustLoss::kCauchy, a);
+  double rho[3];
+  fixed->Evaluate(100.0 * 3.0, rho);
+  EXPECT_LT(rho[1], 0.03);
+  EXPECT_FALSE(makeRobustLoss(RobustLoss::kNone, a));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ walkvio_add_library(estimator
     factors/reprojection_factor.cpp
     factors/marginalization.cpp
     factors/leg_factor.cpp
+    factors/robust_loss.cpp
     adaptive_weight.cpp
     jacobian_check.cpp
     feature_manager.cpp

@@ -8,12 +8,21 @@
 namespace walkvio::estimator {
 
 std::string toString(GammaForm form) {
-  return form == GammaForm::kPaper ? "paper" : "principal";
+  switch (form) {
+    case GammaForm::kPaper:
+      return "paper";
+    case GammaForm::kPrincipal:
+      return "principal";
+    case GammaForm::kIsotropic:
+      break;
+  }
+  return "isotropic";
 }
 
 std::optional<GammaForm> gammaFormFromString(const std::string& name) {
-  if (name == "paper") return GammaForm::kPaper;
-  if (name == "principal") return GammaForm::kPrincipal;
+  for (const GammaForm f : {GammaForm::kPaper, GammaForm::kPrincipal, GammaForm::kIsotropic}) {
+    if (name == toString(f)) return f;
+  }
   return std::nullopt;
 }
 
@@ -79,8 +88,17 @@ AdaptiveWeight computeAdaptiveWeight(const std::vector<Eigen::Vector2d>& d_px,
   }
   out.P = P;
   const Eigen::Matrix3d sqrt_lambda = out.lambda_scaled.cwiseSqrt().asDiagonal();
-  out.gamma = options.form == GammaForm::kPaper ? Eigen::Matrix3d(P * sqrt_lambda)
-                                                : Eigen::Matrix3d(sqrt_lambda * P.transpose());
+  switch (options.form) {
+    case GammaForm::kPaper:
+      out.gamma = P * sqrt_lambda;
+      break;
+    case GammaForm::kPrincipal:
+      out.gamma = sqrt_lambda * P.transpose();
+      break;
+    case GammaForm::kIsotropic:
+      out.gamma = std::sqrt(out.lambda_scaled.maxCoeff()) * Eigen::Matrix3d::Identity();
+      break;
+  }
   return out;
 }
 

@@ -13,6 +13,8 @@
 //              eigenvalue paired with eigenvector k weights residual axis k: eigenpairs are
 //              ordered so eigenvector k is the one closest to body axis k, signs making P_kk > 0)
 //   principal: Gamma = Lambda_s^(1/2) P^T (weights along the principal directions of C)
+//   isotropic: Gamma = max_k Lambda_s,k^(1/2) I (beyond the paper: the largest walking motion
+//              scales every axis of the leg residual alike, the forward one included)
 // The leg residual's weighted form is L Gamma r_L (leg_factor.hpp).
 
 #include <Eigen/Core>
@@ -22,16 +24,19 @@
 
 namespace walkvio::estimator {
 
-enum class GammaForm { kPaper, kPrincipal };
+enum class GammaForm { kPaper, kPrincipal, kIsotropic };
 std::string toString(GammaForm form);
-/// "paper" or "principal"; nullopt otherwise.
+/// "paper", "principal" or "isotropic"; nullopt otherwise.
 std::optional<GammaForm> gammaFormFromString(const std::string& name);
 
 struct AdaptiveWeightOptions {
-  GammaForm form = GammaForm::kPaper;
-  double lambda_ref_px2 = 20.0;  ///< reference variance sum [px^2]: Lambda = lambda_ref -> weight 1
-  double gamma_min = 1.0;        ///< clamp of sqrt(Lambda / lambda_ref), below (1: never below vio-leg)
-  double gamma_max = 4.0;        ///< ... and above
+  /// Default isotropic, chosen on the tuning sequences (docs/legs.md, "Choosing the weight"):
+  /// the paper's form left the forward axis at weight 1 and was worse than vio on large motion.
+  GammaForm form = GammaForm::kIsotropic;
+  /// reference variance sum [px^2]: Lambda = lambda_ref -> weight 1 (1: the paper's raw Lambda)
+  double lambda_ref_px2 = 1.0;
+  double gamma_min = 1.0;   ///< clamp of sqrt(Lambda / lambda_ref), below (1: never below vio-leg)
+  double gamma_max = 30.0;  ///< ... and above
   int min_frames = 3;            ///< fewer frames with motion: Gamma = I
 };
 

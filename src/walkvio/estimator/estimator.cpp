@@ -47,18 +47,6 @@ FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
   return pair;
 }
 
-std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double scale) {
-  switch (loss) {
-    case RobustLoss::kHuber:
-      return std::make_unique<ceres::HuberLoss>(scale);
-    case RobustLoss::kCauchy:
-      return std::make_unique<ceres::CauchyLoss>(scale);
-    case RobustLoss::kNone:
-      break;
-  }
-  return nullptr;
-}
-
 imu::ImuNoise inflated(const imu::ImuNoise& noise, double accel_inflation, double gyro_inflation) {
   imu::ImuNoise out = noise;
   out.accel_noise_density *= accel_inflation;
@@ -75,8 +63,7 @@ Estimator::Estimator(const EstimatorOptions& options)
       window_(options.window_size),
       reprojection_loss_(std::make_unique<ceres::HuberLoss>(options.solver.reprojection_huber_px)),
       preintegration_noise_(inflated(options.imu_noise, options.accel_noise_inflation,
-                                     options.gyro_noise_inflation)),
-      leg_loss_(makeLoss(options.legs.loss, options.legs.loss_scale)) {
+                                     options.gyro_noise_inflation)) {
   poseToParameters(options_.T_body_cam0, window_.T_body_cam[0].data());
   poseToParameters(options_.T_body_cam1, window_.T_body_cam[1].data());
   window_.td[0] = options_.td_s;
@@ -561,7 +548,7 @@ bool Estimator::optimize(FrameResult& result) {
   for (int j = 1; j <= newest_; ++j) {
     for (LegTerm& term : legFactors(j)) {
       leg_blocks.push_back(problem.AddResidualBlock(
-          new LegFactor(term.pair), leg_loss_.get(), window_.pose[static_cast<std::size_t>(j - 1)].data(),
+          new LegFactor(term.pair), term.loss.get(), window_.pose[static_cast<std::size_t>(j - 1)].data(),
           window_.pose[static_cast<std::size_t>(j)].data()));
       leg_terms.push_back(std::move(term));
     }
@@ -854,11 +841,9 @@ void Estimator::marginalizeOldest() {
                           {pose0, sb0, window_.pose[1].data(), window_.speed_bias[1].data()},
                           {true, true, false, false}});
   }
-  std::shared_ptr<const ceres::LossFunction> leg_loss(leg_loss_.get(),
-                                                      [](const ceres::LossFunction*) {});
   for (const LegTerm& term : legFactors(1)) {
     marginalizer.addTerm({std::make_shared<LegFactor>(term.pair),
-                          leg_loss,
+                          term.loss,
                           {pose0, window_.pose[1].data()},
                           {true, false}});
   }

@@ -158,6 +158,8 @@ class Estimator {
     Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();  ///< L, without Gamma
     int leg = 0;
     int slot_j = 0;
+    /// loss_scale times weightGain(Gamma) (robust_loss.hpp); null without a loss
+    std::shared_ptr<ceres::LossFunction> loss;
   };
   /// Leg factors between slots j-1 and j, weighted at the current states.
   std::vector<LegTerm> legFactors(int j) const;
@@ -197,7 +199,6 @@ class Estimator {
   std::shared_ptr<const legs::LegKinematics> kinematics_;
   std::deque<JointState> joints_;
   std::deque<ContactState> contacts_;
-  std::unique_ptr<ceres::LossFunction> leg_loss_;
   AdaptiveWeight leg_weight_;  ///< Gamma of the current window (identity unless adaptive)
 
   std::optional<EstimatorState> propagated_;  ///< IMU-rate state

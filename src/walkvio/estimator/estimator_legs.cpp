@@ -6,6 +6,7 @@
 #include "walkvio/core/log.hpp"
 #include "walkvio/estimator/estimator.hpp"
 #include "walkvio/estimator/factors/leg_factor.hpp"
+#include "walkvio/estimator/factors/robust_loss.hpp"
 #include "walkvio/legs/joint_interpolation.hpp"
 
 namespace walkvio::estimator {
@@ -130,6 +131,9 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
                        (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
   const Eigen::Matrix3d gamma =
       o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(o.weight * Eigen::Matrix3d::Identity());
+  // One loss for every foot of the interval; the problem or the marginalizer keeps it alive.
+  const std::shared_ptr<ceres::LossFunction> loss =
+      makeRobustLoss(o.loss, o.loss_scale * weightGain(gamma));
   for (int l = 0; l < kNumLegs; ++l) {
     const auto k = static_cast<std::size_t>(l);
     if (!b.contact_since_previous[k]) continue;
@@ -142,6 +146,7 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
     term.pair.weight = term.sqrt_information * gamma;
     term.leg = l;
     term.slot_j = j;
+    term.loss = loss;
     terms.push_back(std::move(term));
   }
   return terms;

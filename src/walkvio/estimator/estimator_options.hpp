@@ -65,8 +65,9 @@ struct LegOptions {
   double foot_sigma_m = 0.001;       ///< foot point uncertainty per end (contact geometry) [m]
   double slip_sigma_m_s = 0.01;      ///< foot drift speed in contact, 1 sigma: adds (sigma dt)^2
   RobustLoss loss = RobustLoss::kCauchy;
-  /// a of the loss on the whitened 3-dof residual. At 1, a Cauchy loss treats inliers (|r|^2 ~ 3)
-  /// as outliers and biased the scale by 0.5 % (README, legs); 3 keeps them near full weight.
+  /// a of the loss on the unweighted whitened 3-dof residual (the factor's loss gets a times the
+  /// weight's gain, robust_loss.hpp). At 1, a Cauchy loss treats inliers (|r|^2 ~ 3) as outliers
+  /// and biased the scale by 0.5 % (README, legs); 3 keeps them near full weight.
   double loss_scale = 3.0;
   bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)
   double gate_chi2 = 11.34;                ///< p = 0.99
