@@ -74,6 +74,7 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   gate_chi2: 11.34                # 3 dof, p = 0.99
   max_sample_gap_s: 0.05          # joint/contact samples farther apart give no factor [s]
   wait_for_data_s: 0.2            # a frame waits this long (IMU time) for late joint data [s]
+  joint_smoothing_s: 0.0125       # half window of the quadratic fit of joint angles at a frame (0: interpolate) [s]
   frame_rate_hz: 20.0             # leg-inertial: window frames per second
   adaptive:                       # walk-vio's weight Gamma (design 2.4)
     gamma_form: isotropic         # isotropic: sqrt(max Lambda) I; paper: P Lambda^1/2; principal: Lambda^1/2 P^T

@@ -89,6 +89,10 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
   EXPECT_EQ(c.source, legs::ContactSource::kForce);
   EXPECT_EQ(c.force_on_N, 30.0);
   expectConfigError(writeConfig("loss.yaml", "legs:\n  loss: l2\n"), "legs.loss");
+  expectConfigError(writeConfig("smooth.yaml", "legs:\n  joint_smoothing_s: 0.5\n"),
+                    "legs.joint_smoothing_s");
+  expectConfigError(writeConfig("smooth_neg.yaml", "legs:\n  joint_smoothing_s: -0.01\n"),
+                    "legs.joint_smoothing_s");
   expectConfigError(writeConfig("form.yaml", "legs:\n  adaptive:\n    gamma_form: eig\n"),
                     "legs.adaptive.gamma_form");
   expectConfigError(writeConfig("src.yaml", "legs:\n  contact:\n    source: guess\n"),

@@ -26,6 +26,7 @@
 #include "walkvio/estimator/factors/marginalization.hpp"
 #include "walkvio/estimator/feature_manager.hpp"
 #include "walkvio/estimator/window_state.hpp"
+#include "walkvio/legs/joint_smoothing.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
 #include "walkvio/vision/frame_features.hpp"
 
@@ -148,7 +149,7 @@ class Estimator {
   bool waitingForLegData(TimeNs t_img) const;
   /// Joint positions at t (Hermite with velocities where given, else linear); nullopt if the
   /// samples do not bracket t within max_sample_gap_s.
-  std::optional<Eigen::VectorXd> jointsAt(TimeNs t_ns) const;
+  std::optional<legs::SmoothedJoints> jointsAt(TimeNs t_ns) const;
   /// The foot was in contact during the whole of [t_a, t_b] (zero-order hold of the samples).
   bool inContactOver(int leg, TimeNs t_a, TimeNs t_b) const;
   FootFrame footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous) const;

@@ -8,6 +8,7 @@
 #include "walkvio/estimator/factors/leg_factor.hpp"
 #include "walkvio/estimator/factors/robust_loss.hpp"
 #include "walkvio/legs/joint_interpolation.hpp"
+#include "walkvio/legs/joint_smoothing.hpp"
 
 namespace walkvio::estimator {
 
@@ -51,19 +52,26 @@ bool Estimator::legFactorsAvailable() const {
 
 bool Estimator::waitingForLegData(TimeNs t_img) const {
   if (!options_.legs.enabled || !kinematics_ || joints_.empty()) return false;
-  const bool behind = joints_.back().t_ns < t_img ||
+  // With smoothing, the fit wants samples up to t_img + h.
+  const TimeNs t_needed = t_img + secondsToNs(options_.legs.joint_smoothing_s);
+  const bool behind = joints_.back().t_ns < t_needed ||
                       (!contacts_.empty() && contacts_.back().t_ns < t_img);
   return behind && imu_.back().t_ns < t_img + secondsToNs(options_.legs.wait_for_data_s);
 }
 
-std::optional<Eigen::VectorXd> Estimator::jointsAt(TimeNs t) const {
+std::optional<legs::SmoothedJoints> Estimator::jointsAt(TimeNs t) const {
   const TimeNs max_gap = secondsToNs(options_.legs.max_sample_gap_s);
+  if (options_.legs.joint_smoothing_s > 0.0) {
+    auto fit = legs::smoothJointPositions(joints_, t, secondsToNs(options_.legs.joint_smoothing_s),
+                                          max_gap);
+    if (fit) return fit;
+  }
   for (std::size_t k = 0; k < joints_.size(); ++k) {
     const JointState& b = joints_[k];
     if (b.t_ns < t) continue;
-    if (b.t_ns == t) return b.position_rad;
+    if (b.t_ns == t) return legs::SmoothedJoints{b.position_rad, 1.0};
     if (k == 0 || b.t_ns - joints_[k - 1].t_ns > max_gap) return std::nullopt;
-    return legs::interpolateJointPositions(joints_[k - 1], b, t);
+    return legs::SmoothedJoints{legs::interpolateJointPositions(joints_[k - 1], b, t), 1.0};
   }
   return std::nullopt;
 }
@@ -91,21 +99,24 @@ FootFrame Estimator::footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous)
   if (!options_.legs.enabled || !kinematics_) return feet;
   const auto q = jointsAt(t_img);
   if (!q) return feet;
+  const double sigma_rad = options_.legs.encoder_noise_rad * q->noise_scale;
   feet.valid = true;
   for (int l = 0; l < kNumLegs; ++l) {
     const auto k = static_cast<std::size_t>(l);
-    feet.s_body[k] = kinematics_->footPositionBody(l, *q);
-    feet.cov_s[k] = kinematics_->footCovarianceBody(l, *q, options_.legs.encoder_noise_rad, 0.0);
+    feet.s_body[k] = kinematics_->footPositionBody(l, q->position_rad);
+    feet.cov_s[k] = kinematics_->footCovarianceBody(l, q->position_rad, sigma_rad, 0.0);
     feet.contact_since_previous[k] = t_previous && inContactOver(l, *t_previous, t_img);
   }
   return feet;
 }
 
 void Estimator::pruneLegData() {
-  // Later frames only need samples from the newest frame's stamp on (plus the one before it).
+  // Later frames only need samples from the newest frame's stamp on (plus the one before it),
+  // and the smoothing window before it.
   if (newest_ < 0) return;
   const TimeNs t_keep = window_.t_ns[static_cast<std::size_t>(newest_)];
-  while (joints_.size() > 1 && joints_[1].t_ns <= t_keep) joints_.pop_front();
+  const TimeNs t_keep_joints = t_keep - secondsToNs(options_.legs.joint_smoothing_s);
+  while (joints_.size() > 1 && joints_[1].t_ns <= t_keep_joints) joints_.pop_front();
   while (contacts_.size() > 1 && contacts_[1].t_ns <= t_keep) contacts_.pop_front();
 }
 

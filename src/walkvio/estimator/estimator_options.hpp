@@ -72,6 +72,10 @@ struct LegOptions {
   bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)
   double gate_chi2 = 11.34;                ///< p = 0.99
   double max_sample_gap_s = 0.05;          ///< joint / contact samples farther apart: no factor
+  /// half window h of the quadratic fit of the joint angles at a frame stamp [s]
+  /// (legs/joint_smoothing.hpp); 0: interpolate between the two nearest samples. A frame waits
+  /// for joint samples up to h after its stamp.
+  double joint_smoothing_s = 0.0125;
   double wait_for_data_s = 0.2;            ///< IMU time a frame waits for late joint data
   double frame_rate_hz = 20.0;             ///< leg-inertial: window frames per second
 };

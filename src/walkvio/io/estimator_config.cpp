@@ -86,6 +86,10 @@ void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
   legs.read("gate_chi2", l.gate_chi2);
   legs.read("max_sample_gap_s", l.max_sample_gap_s);
   legs.read("wait_for_data_s", l.wait_for_data_s);
+  legs.read("joint_smoothing_s", l.joint_smoothing_s);
+  if (!(l.joint_smoothing_s >= 0.0 && l.joint_smoothing_s <= 0.1)) {
+    throw ConfigError(path, "legs.joint_smoothing_s", "must be in [0, 0.1] s");
+  }
   legs.read("frame_rate_hz", l.frame_rate_hz);
   if (!(l.frame_rate_hz > 0.0)) throw ConfigError(path, "legs.frame_rate_hz", "must be > 0");
   Section adaptive = legs.section("adaptive");
