@@ -6,7 +6,7 @@
 // Samples k with |t_k - t| <= h, tau_k = (t_k - t) / h, rows a_k = [1, tau_k, tau_k^2]:
 //   q_hat(t) = e_0^T (A^T A)^-1 A^T Q = sum_k w_k q_k,   w = A (A^T A)^-1 e_0
 // (the same weights for every joint). With independent sample noise sigma, q_hat has noise
-// sigma sqrt(sum_k w_k^2): about sigma / 2.5 for 11 samples (400 Hz, h = 12.5 ms). Exact for
+// sigma sqrt(sum_k w_k^2): sigma / 2.2 for 11 samples (400 Hz, h = 12.5 ms). Exact for
 // motion up to quadratic over the window; the fit's bias for a cubic term c3 tau^3 is zero at the
 // centre of a symmetric window.
 
