@@ -67,6 +67,7 @@ Estimator::Estimator(const EstimatorOptions& options)
   poseToParameters(options_.T_body_cam0, window_.T_body_cam[0].data());
   poseToParameters(options_.T_body_cam1, window_.T_body_cam[1].data());
   window_.td[0] = options_.td_s;
+  updateLegWeight();
 }
 
 Estimator::~Estimator() = default;

@@ -147,8 +147,9 @@ class Estimator {
   bool legFactorsAvailable() const;
   /// Frames wait for joint data that the IMU has already passed (up to wait_for_data_s).
   bool waitingForLegData(TimeNs t_img) const;
-  /// Joint positions at t (Hermite with velocities where given, else linear); nullopt if the
-  /// samples do not bracket t within max_sample_gap_s.
+  /// Joint positions at t: the local quadratic fit of legs.joint_smoothing_s where the samples
+  /// allow it, else Hermite with velocities where given, else linear; nullopt if the samples do
+  /// not bracket t within max_sample_gap_s.
   std::optional<legs::SmoothedJoints> jointsAt(TimeNs t_ns) const;
   /// The foot was in contact during the whole of [t_a, t_b] (zero-order hold of the samples).
   bool inContactOver(int leg, TimeNs t_a, TimeNs t_b) const;
@@ -159,10 +160,9 @@ class Estimator {
     Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();  ///< L, without Gamma
     int leg = 0;
     int slot_j = 0;
-    /// loss_scale times weightGain(Gamma) (robust_loss.hpp); null without a loss
-    std::shared_ptr<ceres::LossFunction> loss;
+    std::shared_ptr<ceres::LossFunction> loss;  ///< leg_loss_ when made; null without a loss
   };
-  /// Leg factors between slots j-1 and j, weighted at the current states.
+  /// Leg factors between slots j-1 and j, weighted at the current states (after updateLegWeight).
   std::vector<LegTerm> legFactors(int j) const;
   /// chi^2 = |L r_L|^2 of the term at the current states (the slip gate's statistic).
   double legChi2(const LegTerm& term) const;
@@ -201,6 +201,10 @@ class Estimator {
   std::deque<JointState> joints_;
   std::deque<ContactState> contacts_;
   AdaptiveWeight leg_weight_;  ///< Gamma of the current window (identity unless adaptive)
+  /// The leg factors' Gamma (leg_weight_'s, or the fixed weight) and their loss, whose scale is
+  /// loss_scale times weightGain(Gamma) (robust_loss.hpp); both set by updateLegWeight.
+  Eigen::Matrix3d leg_gamma_ = Eigen::Matrix3d::Identity();
+  std::shared_ptr<ceres::LossFunction> leg_loss_;
 
   std::optional<EstimatorState> propagated_;  ///< IMU-rate state
   std::optional<ImuSample> last_propagated_sample_;

@@ -121,12 +121,16 @@ void Estimator::pruneLegData() {
 }
 
 void Estimator::updateLegWeight() {
+  const LegOptions& o = options_.legs;
   leg_weight_ = AdaptiveWeight{};
-  if (!options_.legs.enabled || !options_.legs.adaptive || newest_ < 1) return;
-  std::vector<Eigen::Vector2d> d(window_.mean_pixel_motion.begin(),
-                                 window_.mean_pixel_motion.begin() + newest_ + 1);
-  leg_weight_ = computeAdaptiveWeight(d, window_.T_body_cam_of(0).rotation(),
-                                      options_.legs.adaptive_weight);
+  if (o.enabled && o.adaptive && newest_ >= 1) {
+    std::vector<Eigen::Vector2d> d(window_.mean_pixel_motion.begin(),
+                                   window_.mean_pixel_motion.begin() + newest_ + 1);
+    leg_weight_ = computeAdaptiveWeight(d, window_.T_body_cam_of(0).rotation(), o.adaptive_weight);
+  }
+  leg_gamma_ =
+      o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(o.weight * Eigen::Matrix3d::Identity());
+  leg_loss_ = makeRobustLoss(o.loss, o.loss_scale * weightGain(leg_gamma_));
 }
 
 std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
@@ -140,11 +144,6 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
                                 window_.t_ns[static_cast<std::size_t>(j - 1)]);
   const double extra = 2.0 * o.foot_sigma_m * o.foot_sigma_m +
                        (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
-  const Eigen::Matrix3d gamma =
-      o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(o.weight * Eigen::Matrix3d::Identity());
-  // One loss for every foot of the interval; the problem or the marginalizer keeps it alive.
-  const std::shared_ptr<ceres::LossFunction> loss =
-      makeRobustLoss(o.loss, o.loss_scale * weightGain(gamma));
   for (int l = 0; l < kNumLegs; ++l) {
     const auto k = static_cast<std::size_t>(l);
     if (!b.contact_since_previous[k]) continue;
@@ -154,10 +153,10 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
     const Eigen::Matrix3d sigma =
         legResidualCovariance(T_i.rotation(), T_j.rotation(), a.cov_s[k], b.cov_s[k], extra);
     if (!squareRootInformation(sigma, &term.sqrt_information)) continue;
-    term.pair.weight = term.sqrt_information * gamma;
+    term.pair.weight = term.sqrt_information * leg_gamma_;
     term.leg = l;
     term.slot_j = j;
-    term.loss = loss;
+    term.loss = leg_loss_;
     terms.push_back(std::move(term));
   }
   return terms;

@@ -96,7 +96,10 @@ void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
   std::string form = estimator::toString(l.adaptive_weight.form);
   adaptive.read("gamma_form", form);
   const auto parsed = estimator::gammaFormFromString(form);
-  if (!parsed) throw ConfigError(path, "legs.adaptive.gamma_form", "'" + form + "' is not paper, principal or isotropic");
+  if (!parsed) {
+    throw ConfigError(path, "legs.adaptive.gamma_form",
+                      "'" + form + "' is not paper, principal or isotropic");
+  }
   l.adaptive_weight.form = *parsed;
   adaptive.read("lambda_ref_px2", l.adaptive_weight.lambda_ref_px2);
   adaptive.read("gamma_min", l.adaptive_weight.gamma_min);

@@ -2,7 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
-#include <vector>
+#include <cmath>
 
 namespace walkvio::legs {
 
@@ -16,29 +16,38 @@ std::optional<SmoothedJoints> smoothJointPositions(const std::deque<JointState>&
   const auto last = std::upper_bound(
       first, samples.end(), t_ns + half_window_ns,
       [](TimeNs t, const JointState& s) { return t < s.t_ns; });
-  const auto n = static_cast<int>(last - first);
-  if (n < std::max(min_samples, 3)) return std::nullopt;
+  if (last - first < std::max(min_samples, 3)) return std::nullopt;
   if (first->t_ns > t_ns - half_window_ns / 2 || (last - 1)->t_ns < t_ns + half_window_ns / 2) {
     return std::nullopt;
   }
+  const auto row = [&](const JointState& s) {
+    const double tau = static_cast<double>(s.t_ns - t_ns) / static_cast<double>(half_window_ns);
+    return Eigen::Vector3d(1.0, tau, tau * tau);
+  };
   const Eigen::Index size = first->position_rad.size();
-  Eigen::MatrixXd A(n, 3);
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // A^T A
   for (auto it = first; it != last; ++it) {
     if (it->position_rad.size() != size) return std::nullopt;
     if (it != first && it->t_ns - (it - 1)->t_ns > max_gap_ns) return std::nullopt;
-    const double tau = static_cast<double>(it->t_ns - t_ns) / static_cast<double>(half_window_ns);
-    A.row(it - first) << 1.0, tau, tau * tau;
+    const Eigen::Vector3d a = row(*it);
+    normal += a * a.transpose();
   }
-  const Eigen::LDLT<Eigen::Matrix3d> normal(A.transpose() * A);
-  if (normal.info() != Eigen::Success || !normal.isPositive() ||
-      normal.vectorD().minCoeff() < 1e-9 * normal.vectorD().maxCoeff()) {
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
+      ldlt.vectorD().minCoeff() < 1e-9 * ldlt.vectorD().maxCoeff()) {
     return std::nullopt;
   }
-  const Eigen::VectorXd w = A * normal.solve(Eigen::Vector3d::UnitX());
+  // w_k = a_k^T (A^T A)^-1 e_0
+  const Eigen::Vector3d c = ldlt.solve(Eigen::Vector3d::UnitX());
   SmoothedJoints out;
   out.position_rad = Eigen::VectorXd::Zero(size);
-  for (auto it = first; it != last; ++it) out.position_rad += w(it - first) * it->position_rad;
-  out.noise_scale = w.norm();
+  double sum_w2 = 0.0;
+  for (auto it = first; it != last; ++it) {
+    const double w = row(*it).dot(c);
+    out.position_rad += w * it->position_rad;
+    sum_w2 += w * w;
+  }
+  out.noise_scale = std::sqrt(sum_w2);
   return out;
 }
 
