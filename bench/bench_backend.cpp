@@ -144,17 +144,19 @@ est::FeatureObservationPair observation(const Blocks& b, bool same_frame, bool o
   return obs;
 }
 
-/// Evaluate with the residuals and every Jacobian, buffers sized from the cost function.
+/// Evaluate with the residuals and the Jacobians of the blocks not in `constant` (every one by
+/// default), buffers sized from the cost function.
 template <std::size_t N>
 void evaluateLoop(benchmark::State& state, const ceres::CostFunction& cost,
-                  const std::array<const double*, N>& parameters) {
+                  const std::array<const double*, N>& parameters,
+                  const std::array<bool, N>& constant = {}) {
   std::vector<double> residuals(static_cast<std::size_t>(cost.num_residuals()));
   std::vector<std::vector<double>> storage;
   std::array<double*, N> jacobians{};
   for (std::size_t b = 0; b < N; ++b) {
     storage.emplace_back(residuals.size() *
                          static_cast<std::size_t>(cost.parameter_block_sizes()[b]));
-    jacobians[b] = storage.back().data();
+    jacobians[b] = constant[b] ? nullptr : storage.back().data();
   }
   for (auto _ : state) {
     const bool ok = cost.Evaluate(parameters.data(), residuals.data(), jacobians.data());
@@ -178,9 +180,9 @@ BENCHMARK(BM_ImuFactorEvaluate);
 void BM_ReprojectionMonoTwoFrameEvaluate(benchmark::State& state) {
   const Blocks b;
   const est::ReprojectionTwoFrameOneCamFactor factor(observation(b, false, false));
-  evaluateLoop<5>(state, factor,
-                  {b.pose_i.data(), b.pose_j.data(), b.cam0.data(), b.inverse_depth.data(),
-                   b.td.data()});
+  evaluateLoop<5>(
+      state, factor,
+      {b.pose_i.data(), b.pose_j.data(), b.cam0.data(), b.inverse_depth.data(), b.td.data()});
 }
 BENCHMARK(BM_ReprojectionMonoTwoFrameEvaluate);
 
@@ -200,6 +202,51 @@ void BM_ReprojectionStereoOneFrameEvaluate(benchmark::State& state) {
                   {b.cam0.data(), b.cam1.data(), b.inverse_depth.data(), b.td.data()});
 }
 BENCHMARK(BM_ReprojectionStereoOneFrameEvaluate);
+
+/// Left and right observation of frame j in one block (what the window uses for stereo).
+void BM_ReprojectionStereoBlockEvaluate(benchmark::State& state) {
+  const Blocks b;
+  const est::ReprojectionTwoFrameStereoFactor factor(observation(b, false, false),
+                                                     observation(b, false, true), 1.0);
+  evaluateLoop<6>(state, factor,
+                  {b.pose_i.data(), b.pose_j.data(), b.cam0.data(), b.cam1.data(),
+                   b.inverse_depth.data(), b.td.data()});
+}
+BENCHMARK(BM_ReprojectionStereoBlockEvaluate);
+
+/// The stereo observation as the window evaluates it: extrinsics and td constant. The pair of
+/// blocks it replaced, for comparison.
+void BM_ReprojectionStereoBlockWindowEvaluate(benchmark::State& state) {
+  const Blocks b;
+  const est::ReprojectionTwoFrameStereoFactor factor(observation(b, false, false),
+                                                     observation(b, false, true), 1.0);
+  evaluateLoop<6>(state, factor,
+                  {b.pose_i.data(), b.pose_j.data(), b.cam0.data(), b.cam1.data(),
+                   b.inverse_depth.data(), b.td.data()},
+                  {false, false, true, true, false, true});
+}
+BENCHMARK(BM_ReprojectionStereoBlockWindowEvaluate);
+
+void BM_ReprojectionStereoPairWindowEvaluate(benchmark::State& state) {
+  const Blocks b;
+  const est::ReprojectionTwoFrameOneCamFactor left(observation(b, false, false));
+  const est::ReprojectionTwoFrameTwoCamFactor right(observation(b, false, true));
+  const std::array<const double*, 5> left_blocks{b.pose_i.data(), b.pose_j.data(), b.cam0.data(),
+                                                 b.inverse_depth.data(), b.td.data()};
+  const std::array<const double*, 6> right_blocks{b.pose_i.data(),        b.pose_j.data(),
+                                                  b.cam0.data(),          b.cam1.data(),
+                                                  b.inverse_depth.data(), b.td.data()};
+  double r[2], J_pi[14], J_pj[14], J_l[2];
+  double* left_jacobians[] = {J_pi, J_pj, nullptr, J_l, nullptr};
+  double* right_jacobians[] = {J_pi, J_pj, nullptr, nullptr, J_l, nullptr};
+  for (auto _ : state) {
+    bool ok = left.Evaluate(left_blocks.data(), r, left_jacobians);
+    ok = right.Evaluate(right_blocks.data(), r, right_jacobians) && ok;
+    benchmark::DoNotOptimize(ok);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ReprojectionStereoPairWindowEvaluate);
 
 void BM_LegFactorEvaluate(benchmark::State& state) {
   const Blocks b;

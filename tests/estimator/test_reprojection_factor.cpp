@@ -1,3 +1,4 @@
+#include <ceres/loss_function.h>
 #include <gtest/gtest.h>
 
 #include "random_states.hpp"
@@ -128,6 +129,81 @@ TEST(Reprojection, ConstantBlocksLeaveTheOtherJacobiansUnchanged) {
   for (const int b : {0, 1, 4}) {
     const int size = b < 4 ? 14 : 2;
     for (int i = 0; i < size; ++i) EXPECT_EQ(J_all[b][i], J_some[b][i]) << "block " << b;
+  }
+}
+
+/// The stereo block's scene: left and right observations of one point in frame j.
+struct StereoPairScene {
+  StereoScene left;
+  FeatureObservationPair right;
+  double pi[7], pj[7], c0[7], c1[7], lambda[1], td[1];
+};
+
+StereoPairScene makeStereoPairScene(testing::RandomStates& rs, double noise) {
+  StereoPairScene s;
+  s.left = makeScene(rs, true, false, noise);
+  // The right observation of the same point from frame j's camera 1.
+  s.right = s.left.obs;
+  const Eigen::Vector3d P_w = s.left.T_w_bi * (s.left.T_b_c0 * (s.left.obs.x_i / s.left.lambda));
+  const Eigen::Vector3d P_o = (s.left.T_w_bj * s.left.T_b_c1).inverse() * P_w;
+  s.right.x_j = P_o / P_o.z();
+  s.right.x_j.head<2>() += rs.vector(noise).head<2>();
+  s.right.velocity_j = rs.vector(0.5).head<2>();
+  poseToParameters(s.left.T_w_bi, s.pi);
+  poseToParameters(s.left.T_w_bj, s.pj);
+  poseToParameters(s.left.T_b_c0, s.c0);
+  poseToParameters(s.left.T_b_c1, s.c1);
+  s.lambda[0] = s.left.lambda;
+  s.td[0] = s.left.td;
+  return s;
+}
+
+TEST(Reprojection, StereoBlockPassesTheJacobianCheckInsideAndOutsideTheHuberKernel) {
+  testing::RandomStates rs(21);
+  const PoseManifold m;
+  int outliers = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Residuals of about 0.01 (noise) against delta 0.02 and 0.002: both regions of the kernel,
+    // and delta 0 (no kernel).
+    StereoPairScene s = makeStereoPairScene(rs, 0.01);
+    const double delta = trial % 3 == 0 ? 0.02 : (trial % 3 == 1 ? 0.002 : 0.0);
+    const ReprojectionTwoFrameStereoFactor f(s.left.obs, s.right, delta);
+    JacobianCheckOptions options;
+    options.relative_tolerance = 1e-5;
+    const auto check = checkJacobians(f, {s.pi, s.pj, s.c0, s.c1, s.lambda, s.td},
+                                      {&m, &m, &m, &m, nullptr, nullptr}, options);
+    EXPECT_TRUE(check.ok) << "stereo block, delta " << delta << ": " << check.failures.front();
+    Eigen::Vector2d r;
+    ASSERT_TRUE(reprojectionResidual(s.left.obs, s.left.T_w_bi, s.left.T_w_bj, s.left.T_b_c0,
+                                     s.left.T_b_c0, s.lambda[0], s.td[0], &r));
+    if (delta > 0.0 && r.norm() > delta) ++outliers;
+  }
+  EXPECT_GT(outliers, 5);  // the kernel's outer branch was exercised
+}
+
+TEST(Reprojection, StereoBlockCostEqualsThePairOfBlocksUnderCeresHuber) {
+  testing::RandomStates rs(22);
+  for (int trial = 0; trial < 20; ++trial) {
+    StereoPairScene s = makeStereoPairScene(rs, 0.01);
+    const double delta = 0.005;
+    const ceres::HuberLoss huber(delta);
+    const double* stereo_params[] = {s.pi, s.pj, s.c0, s.c1, s.lambda, s.td};
+    const double* mono_params[] = {s.pi, s.pj, s.c0, s.lambda, s.td};
+    double r4[4], r_left[2], r_right[2];
+    ASSERT_TRUE(ReprojectionTwoFrameStereoFactor(s.left.obs, s.right, delta)
+                    .Evaluate(stereo_params, r4, nullptr));
+    ASSERT_TRUE(
+        ReprojectionTwoFrameOneCamFactor(s.left.obs).Evaluate(mono_params, r_left, nullptr));
+    ASSERT_TRUE(
+        ReprojectionTwoFrameTwoCamFactor(s.right).Evaluate(stereo_params, r_right, nullptr));
+    double rho_left[3], rho_right[3];
+    huber.Evaluate(r_left[0] * r_left[0] + r_left[1] * r_left[1], rho_left);
+    huber.Evaluate(r_right[0] * r_right[0] + r_right[1] * r_right[1], rho_right);
+    const double stereo_cost = r4[0] * r4[0] + r4[1] * r4[1] + r4[2] * r4[2] + r4[3] * r4[3];
+    EXPECT_NEAR(stereo_cost, rho_left[0] + rho_right[0], 1e-12 * (1.0 + stereo_cost));
+    // Direction of each camera's residual is kept.
+    EXPECT_NEAR(r4[0] * r_left[1] - r4[1] * r_left[0], 0.0, 1e-15);
+    EXPECT_NEAR(r4[2] * r_right[1] - r4[3] * r_right[0], 0.0, 1e-15);
   }
 }
 

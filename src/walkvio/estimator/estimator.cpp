@@ -360,11 +360,11 @@ FrameResult Estimator::processFrame(const vision::FrameFeatures& frame, TimeNs t
       t_img, newest_ > 0 ? std::optional<TimeNs>(window_.t_ns[slot - 1]) : std::nullopt);
   window_.mean_pixel_motion[slot] = frame.mean_pixel_motion;
   pruneLegData();
-  const bool keyframe = !options_.use_vision ||
-                        features_.addFrame(newest_, frame, window_.td[0], options_.focal_length_px,
-                                           options_.keyframe.min_parallax_px,
-                                           options_.keyframe.min_tracked,
-                                           options_.keyframe.min_long_tracks);
+  const bool keyframe =
+      !options_.use_vision ||
+      features_.addFrame(newest_, frame, window_.td[0], options_.focal_length_px,
+                         options_.keyframe.min_parallax_px, options_.keyframe.min_tracked,
+                         options_.keyframe.min_long_tracks);
   result.keyframe = keyframe;
   const int W = options_.window_size;
 
@@ -518,23 +518,22 @@ bool Estimator::optimize(FrameResult& result) {
     for (std::size_t k = 0; k < track.observations.size(); ++k) {
       const FeatureFrameObservation& obs = track.observations[k];
       const std::size_t j = a + k;
-      if (k > 0) {
+      if (k > 0 && obs.stereo) {
+        // Its Huber kernels are inside (per camera), so no Ceres loss.
+        problem.AddResidualBlock(
+            new ReprojectionTwoFrameStereoFactor(makePair(anchor, obs, false, sqrt_info),
+                                                 makePair(anchor, obs, true, sqrt_info),
+                                                 options_.solver.reprojection_huber_px),
+            nullptr, window_.pose[a].data(), window_.pose[j].data(), ext0, ext1, lambda, td);
+      } else if (k > 0) {
         problem.AddResidualBlock(
             new ReprojectionTwoFrameOneCamFactor(makePair(anchor, obs, false, sqrt_info)),
             reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0, lambda,
             td);
-      }
-      if (obs.stereo) {
-        if (k > 0) {
-          problem.AddResidualBlock(
-              new ReprojectionTwoFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
-              reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0, ext1,
-              lambda, td);
-        } else {
-          problem.AddResidualBlock(
-              new ReprojectionOneFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
-              reprojection_loss_.get(), ext0, ext1, lambda, td);
-        }
+      } else if (obs.stereo) {
+        problem.AddResidualBlock(
+            new ReprojectionOneFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
+            reprojection_loss_.get(), ext0, ext1, lambda, td);
       }
     }
   }
@@ -548,9 +547,10 @@ bool Estimator::optimize(FrameResult& result) {
   std::vector<ceres::ResidualBlockId> leg_blocks;
   for (int j = 1; j <= newest_; ++j) {
     for (LegTerm& term : legFactors(j)) {
-      leg_blocks.push_back(problem.AddResidualBlock(
-          new LegFactor(term.pair), term.loss.get(), window_.pose[static_cast<std::size_t>(j - 1)].data(),
-          window_.pose[static_cast<std::size_t>(j)].data()));
+      leg_blocks.push_back(
+          problem.AddResidualBlock(new LegFactor(term.pair), term.loss.get(),
+                                   window_.pose[static_cast<std::size_t>(j - 1)].data(),
+                                   window_.pose[static_cast<std::size_t>(j)].data()));
       leg_terms.push_back(std::move(term));
     }
   }
@@ -585,13 +585,14 @@ bool Estimator::optimize(FrameResult& result) {
   const Stopwatch solve_time;
   ceres::Solve(solver_options, &problem, &summary);
   result.solver_iterations = static_cast<int>(summary.iterations.size());
-  log::debug("solve at {} ns: {} residual blocks, {} iterations; ms: preprocess {:.2f}, "
-             "residuals {:.2f}, jacobians {:.2f}, linear solver {:.2f}, total {:.2f}",
-             window_.t_ns[static_cast<std::size_t>(newest_)], summary.num_residual_blocks,
-             summary.iterations.size(), 1e3 * summary.preprocessor_time_in_seconds,
-             1e3 * summary.residual_evaluation_time_in_seconds,
-             1e3 * summary.jacobian_evaluation_time_in_seconds,
-             1e3 * summary.linear_solver_time_in_seconds, 1e3 * summary.total_time_in_seconds);
+  log::debug(
+      "solve at {} ns: {} residual blocks, {} iterations; ms: preprocess {:.2f}, "
+      "residuals {:.2f}, jacobians {:.2f}, linear solver {:.2f}, total {:.2f}",
+      window_.t_ns[static_cast<std::size_t>(newest_)], summary.num_residual_blocks,
+      summary.iterations.size(), 1e3 * summary.preprocessor_time_in_seconds,
+      1e3 * summary.residual_evaluation_time_in_seconds,
+      1e3 * summary.jacobian_evaluation_time_in_seconds,
+      1e3 * summary.linear_solver_time_in_seconds, 1e3 * summary.total_time_in_seconds);
   // Slip gate: a foot whose residual is implausible at the solution did not stay put; its
   // interval is marked as not in contact (for good) and the window is solved again without it.
   bool gated = false;
@@ -717,9 +718,8 @@ std::optional<std::string> Estimator::detectFailure(const EstimatorState& previo
   }
   lost_frames_ = options_.use_vision && tracked < f.min_tracked_features ? lost_frames_ + 1 : 0;
   if (lost_frames_ >= f.lost_frames && !vision_lost_since_) {
-    const std::string what = "vision lost: fewer than " +
-                             std::to_string(f.min_tracked_features) + " tracked features for " +
-                             std::to_string(lost_frames_) + " frames";
+    const std::string what = "vision lost: fewer than " + std::to_string(f.min_tracked_features) +
+                             " tracked features for " + std::to_string(lost_frames_) + " frames";
     if (!f.leg_fallback || !legFactorsAvailable()) {
       if (f.enabled) return what;
     } else {
@@ -864,27 +864,26 @@ void Estimator::marginalizeOldest() {
     for (std::size_t k = 0; k < track.observations.size(); ++k) {
       const FeatureFrameObservation& obs = track.observations[k];
       double* pose_j = window_.pose[k].data();
-      if (k > 0) {
+      if (k > 0 && obs.stereo) {
+        marginalizer.addTerm(
+            {std::make_shared<ReprojectionTwoFrameStereoFactor>(
+                 makePair(anchor, obs, false, sqrt_info), makePair(anchor, obs, true, sqrt_info),
+                 options_.solver.reprojection_huber_px),
+             nullptr,
+             {pose0, pose_j, ext0, ext1, lambda, td},
+             {true, false, false, false, true, false}});
+      } else if (k > 0) {
         marginalizer.addTerm({std::make_shared<ReprojectionTwoFrameOneCamFactor>(
                                   makePair(anchor, obs, false, sqrt_info)),
                               loss,
                               {pose0, pose_j, ext0, lambda, td},
                               {true, false, false, true, false}});
-      }
-      if (obs.stereo) {
-        if (k > 0) {
-          marginalizer.addTerm({std::make_shared<ReprojectionTwoFrameTwoCamFactor>(
-                                    makePair(anchor, obs, true, sqrt_info)),
-                                loss,
-                                {pose0, pose_j, ext0, ext1, lambda, td},
-                                {true, false, false, false, true, false}});
-        } else {
-          marginalizer.addTerm({std::make_shared<ReprojectionOneFrameTwoCamFactor>(
-                                    makePair(anchor, obs, true, sqrt_info)),
-                                loss,
-                                {ext0, ext1, lambda, td},
-                                {false, false, true, false}});
-        }
+      } else if (obs.stereo) {
+        marginalizer.addTerm({std::make_shared<ReprojectionOneFrameTwoCamFactor>(
+                                  makePair(anchor, obs, true, sqrt_info)),
+                              loss,
+                              {ext0, ext1, lambda, td},
+                              {false, false, true, false}});
       }
     }
   }

@@ -14,6 +14,15 @@
 //   TwoFrameTwoCam  pose_i [7], pose_j [7], T_body_cam_a [7], T_body_cam_o [7], lambda [1], td [1]
 //   OneFrameTwoCam  T_body_cam_a [7], T_body_cam_o [7], lambda [1], td [1]           (i = j,
 //   stereo)
+// and the stereo observation of frame j in one block, half the residual blocks of the window
+// (Ceres' per-block cost and the Schur eliminator's per-row work dominate the solve):
+//   TwoFrameStereo  pose_i [7], pose_j [7], T_body_cam0 [7], T_body_cam1 [7], lambda [1], td [1]
+//                   r = [h(r_left); h(r_right)], 4-dim
+// where h applies a Huber kernel of threshold delta to each camera's 2-dim residual on its own:
+//   h(r) = r                                   |r| <= delta
+//   h(r) = sqrt(2 delta |r| - delta^2) r / |r|  otherwise,   so |h(r)|^2 = rho_Huber(|r|^2)
+// The cost equals that of the two-camera pair of blocks under Ceres' HuberLoss(delta), so the
+// optimum is the same; only the Gauss-Newton model of an outlier differs (Ceres drops rho'').
 
 #include <ceres/sized_cost_function.h>
 
@@ -83,6 +92,24 @@ class ReprojectionOneFrameTwoCamFactor final : public ceres::SizedCostFunction<2
 
  private:
   FeatureObservationPair obs_;
+};
+
+/// The stereo pair (left and right camera of frame j, both anchored in the left camera of frame
+/// i) in one 4-dim block, each camera's residual under its own Huber kernel (delta <= 0: none).
+/// Use it without a Ceres loss.
+class ReprojectionTwoFrameStereoFactor final
+    : public ceres::SizedCostFunction<4, 7, 7, 7, 7, 1, 1> {
+ public:
+  ReprojectionTwoFrameStereoFactor(const FeatureObservationPair& left,
+                                   const FeatureObservationPair& right, double huber_delta)
+      : left_(left), right_(right), huber_delta_(huber_delta) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  FeatureObservationPair left_;
+  FeatureObservationPair right_;
+  double huber_delta_;
 };
 
 }  // namespace walkvio::estimator
