@@ -16,7 +16,7 @@ estimator:
   repropagate_accel_bias: 0.1     # bias change that triggers re-integration [m/s^2]
   repropagate_gyro_bias: 0.01     # [rad/s]
   solver:
-    max_num_iterations: 4         # (VINS: 8) 4 is as accurate on the tuning data as 5 and 8
+    max_num_iterations: 5         # (VINS: 8) 5 is as accurate on the tuning data and 35 % cheaper
     max_solver_time_s: 0.04       # wall-time budget per optimization (VINS max_solver_time)
     reprojection_huber_px: 1.0    # Huber threshold on the weighted reprojection residual
     reprojection_sigma_px: 1.5    # pixel noise behind the reprojection weight focal / sigma

@@ -11,11 +11,10 @@
 namespace walkvio::estimator {
 
 struct SolverOptions {
-  /// Per window optimization (VINS max_num_iterations, 8 there). On the 12 tuning sequences 4
-  /// gives the ATE of 5 (mean vio 0.0088 / 0.0084 m, vio-leg 0.0080 / 0.0082 m, walk-vio
-  /// 0.0057 / 0.0059 m at 4 / 5; 3 lost accuracy: walk-vio 0.0062 m) at 4/5 of the solver time.
-  /// (Earlier, 5 matched 8: 0.0058 against 0.0061 m.)
-  int max_num_iterations = 4;
+  /// Per window optimization (VINS max_num_iterations, 8 there): on the tuning sequences 5 gives
+  /// the same ATE (mean 0.0058 m against 0.0061 m at 8) at 5/8 of the solver time. 4 matched 5
+  /// on the tuning means too, but doubled single runs of the benchmark (docs/speed.md): kept at 5.
+  int max_num_iterations = 5;
   double max_solver_time_s = 0.04;     ///< wall-time budget per optimization (VINS max_solver_time)
   /// Stop when an iteration lowers the cost by less than this fraction (Ceres'
   /// function_tolerance). Its default 1e-6 never stopped a window before max_num_iterations; at
