@@ -586,11 +586,16 @@ bool Estimator::optimize(FrameResult& result) {
   ceres::Solve(solver_options, &problem, &summary);
   result.solver_iterations = static_cast<int>(summary.iterations.size());
   log::debug(
-      "solve at {} ns: {} residual blocks, {} iterations; ms: preprocess {:.2f}, "
+      "solve at {} ns: {} residual blocks, {} iterations ({} successful), cost {:.6g} -> {:.6g}, "
+      "last iteration -{:.2e} of the cost; ms: preprocess {:.2f}, "
       "residuals {:.2f}, jacobians {:.2f}, linear solver {:.2f}, total {:.2f}",
       window_.t_ns[static_cast<std::size_t>(newest_)], summary.num_residual_blocks,
-      summary.iterations.size(), 1e3 * summary.preprocessor_time_in_seconds,
-      1e3 * summary.residual_evaluation_time_in_seconds,
+      summary.iterations.size(), summary.num_successful_steps, summary.initial_cost,
+      summary.final_cost,
+      summary.iterations.empty() || summary.final_cost <= 0.0
+          ? 0.0
+          : summary.iterations.back().cost_change / summary.final_cost,
+      1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.residual_evaluation_time_in_seconds,
       1e3 * summary.jacobian_evaluation_time_in_seconds,
       1e3 * summary.linear_solver_time_in_seconds, 1e3 * summary.total_time_in_seconds);
   // Slip gate: a foot whose residual is implausible at the solution did not stay put; its
