@@ -11,7 +11,7 @@
 //  - Window: the Estimator over 8 s of a generated circle walk (seed 21, small motion), images
 //    tracked once beforehand so only the back end is timed; vio (arg 0) and walk-vio (arg 1, leg
 //    factors with the adaptive weight). Solver iteration-bound (max_solver_time_s = 10, at most
-//    max_num_iterations = 8), so every run does the same work. One benchmark iteration = the
+//    the default max_num_iterations), so every run does the same work. One benchmark iteration = the
 //    whole sequence; counters over the frames that were optimized (status tracking):
 //    solver_median_ms / solver_p99_ms (the Ceres solve), build_median_ms (factor construction),
 //    marg_median_ms / marg_p99_ms (marginalization and slide), backend_ms_per_frame (all estimator
