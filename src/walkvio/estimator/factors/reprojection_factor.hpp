@@ -96,6 +96,7 @@ class ReprojectionOneFrameTwoCamFactor final : public ceres::SizedCostFunction<2
 
 /// The stereo pair (left and right camera of frame j, both anchored in the left camera of frame
 /// i) in one 4-dim block, each camera's residual under its own Huber kernel (delta <= 0: none).
+/// The anchor (x_i, velocity_i, td_i) is the left pair's; the right pair's is not read.
 /// Use it without a Ceres loss.
 class ReprojectionTwoFrameStereoFactor final
     : public ceres::SizedCostFunction<4, 7, 7, 7, 7, 1, 1> {
