@@ -2,8 +2,11 @@
 
 #include <ceres/ceres.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/so3.hpp"
@@ -45,6 +48,57 @@ FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
   pair.td_j_s = obs.td_s;
   pair.sqrt_information = sqrt_info;
   return pair;
+}
+
+/// The window blocks an observation's reprojection factor can touch.
+struct ReprojectionBlocks {
+  double* pose_anchor;
+  double* pose_observing;
+  double* T_body_cam0;
+  double* T_body_cam1;
+  double* inverse_depth;
+  double* td;
+};
+
+/// The reprojection factor of one observation of a track and its blocks, in the factor's order;
+/// `robust`: under the reprojection Huber loss (the stereo block has its kernels inside).
+struct ReprojectionTerm {
+  std::unique_ptr<ceres::CostFunction> cost;
+  bool robust = true;
+  std::array<double*, 6> blocks{};
+  int num_blocks = 0;
+};
+
+/// Observation `obs` of a track anchored at `anchor`; `in_anchor_frame` when both are the same
+/// frame, which gives a factor only for a stereo observation (left-right).
+std::optional<ReprojectionTerm> reprojectionTerm(const FeatureFrameObservation& anchor,
+                                                 const FeatureFrameObservation& obs,
+                                                 bool in_anchor_frame,
+                                                 const Eigen::Matrix2d& sqrt_info,
+                                                 double huber_delta, const ReprojectionBlocks& b) {
+  ReprojectionTerm term;
+  if (!in_anchor_frame && obs.stereo) {
+    term.cost = std::make_unique<ReprojectionTwoFrameStereoFactor>(
+        makePair(anchor, obs, false, sqrt_info), makePair(anchor, obs, true, sqrt_info),
+        huber_delta);
+    term.robust = false;
+    term.blocks = {b.pose_anchor, b.pose_observing, b.T_body_cam0,
+                   b.T_body_cam1, b.inverse_depth,  b.td};
+    term.num_blocks = 6;
+  } else if (!in_anchor_frame) {
+    term.cost =
+        std::make_unique<ReprojectionTwoFrameOneCamFactor>(makePair(anchor, obs, false, sqrt_info));
+    term.blocks = {b.pose_anchor, b.pose_observing, b.T_body_cam0, b.inverse_depth, b.td};
+    term.num_blocks = 5;
+  } else if (obs.stereo) {
+    term.cost =
+        std::make_unique<ReprojectionOneFrameTwoCamFactor>(makePair(anchor, obs, true, sqrt_info));
+    term.blocks = {b.T_body_cam0, b.T_body_cam1, b.inverse_depth, b.td};
+    term.num_blocks = 4;
+  } else {
+    return std::nullopt;
+  }
+  return term;
 }
 
 imu::ImuNoise inflated(const imu::ImuNoise& noise, double accel_inflation, double gyro_inflation) {
@@ -518,23 +572,13 @@ bool Estimator::optimize(FrameResult& result) {
     for (std::size_t k = 0; k < track.observations.size(); ++k) {
       const FeatureFrameObservation& obs = track.observations[k];
       const std::size_t j = a + k;
-      if (k > 0 && obs.stereo) {
-        // Its Huber kernels are inside (per camera), so no Ceres loss.
-        problem.AddResidualBlock(
-            new ReprojectionTwoFrameStereoFactor(makePair(anchor, obs, false, sqrt_info),
-                                                 makePair(anchor, obs, true, sqrt_info),
-                                                 options_.solver.reprojection_huber_px),
-            nullptr, window_.pose[a].data(), window_.pose[j].data(), ext0, ext1, lambda, td);
-      } else if (k > 0) {
-        problem.AddResidualBlock(
-            new ReprojectionTwoFrameOneCamFactor(makePair(anchor, obs, false, sqrt_info)),
-            reprojection_loss_.get(), window_.pose[a].data(), window_.pose[j].data(), ext0, lambda,
-            td);
-      } else if (obs.stereo) {
-        problem.AddResidualBlock(
-            new ReprojectionOneFrameTwoCamFactor(makePair(anchor, obs, true, sqrt_info)),
-            reprojection_loss_.get(), ext0, ext1, lambda, td);
-      }
+      auto term = reprojectionTerm(
+          anchor, obs, k == 0, sqrt_info, options_.solver.reprojection_huber_px,
+          {window_.pose[a].data(), window_.pose[j].data(), ext0, ext1, lambda, td});
+      if (!term) continue;
+      problem.AddResidualBlock(term->cost.release(),
+                               term->robust ? reprojection_loss_.get() : nullptr,
+                               term->blocks.data(), term->num_blocks);
     }
   }
   for (const std::uint64_t id : behind_camera) features_.features().at(id).failed = true;
@@ -868,28 +912,17 @@ void Estimator::marginalizeOldest() {
     const FeatureFrameObservation& anchor = track.observations.front();
     for (std::size_t k = 0; k < track.observations.size(); ++k) {
       const FeatureFrameObservation& obs = track.observations[k];
-      double* pose_j = window_.pose[k].data();
-      if (k > 0 && obs.stereo) {
-        marginalizer.addTerm(
-            {std::make_shared<ReprojectionTwoFrameStereoFactor>(
-                 makePair(anchor, obs, false, sqrt_info), makePair(anchor, obs, true, sqrt_info),
-                 options_.solver.reprojection_huber_px),
-             nullptr,
-             {pose0, pose_j, ext0, ext1, lambda, td},
-             {true, false, false, false, true, false}});
-      } else if (k > 0) {
-        marginalizer.addTerm({std::make_shared<ReprojectionTwoFrameOneCamFactor>(
-                                  makePair(anchor, obs, false, sqrt_info)),
-                              loss,
-                              {pose0, pose_j, ext0, lambda, td},
-                              {true, false, false, true, false}});
-      } else if (obs.stereo) {
-        marginalizer.addTerm({std::make_shared<ReprojectionOneFrameTwoCamFactor>(
-                                  makePair(anchor, obs, true, sqrt_info)),
-                              loss,
-                              {ext0, ext1, lambda, td},
-                              {false, false, true, false}});
+      auto term =
+          reprojectionTerm(anchor, obs, k == 0, sqrt_info, options_.solver.reprojection_huber_px,
+                           {pose0, window_.pose[k].data(), ext0, ext1, lambda, td});
+      if (!term) continue;
+      MarginalizationTerm m{std::move(term->cost), term->robust ? loss : nullptr, {}, {}};
+      for (int b = 0; b < term->num_blocks; ++b) {
+        double* block = term->blocks[static_cast<std::size_t>(b)];
+        m.parameter_blocks.push_back(block);
+        m.drop.push_back(block == pose0 || block == lambda);  // the oldest frame and its landmark
       }
+      marginalizer.addTerm(std::move(m));
     }
   }
   auto prior = marginalizer.marginalize();
