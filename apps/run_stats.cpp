@@ -31,6 +31,8 @@ nlohmann::json frameStatsJson(const estimator::PipelineFrame& f) {
           {"estimator_ms", r.estimator_ms},
           {"total_ms", f.total_ms},
           {"solver_iterations", r.solver_iterations},
+          {"solver_tried_steps", r.solver_tried_steps},
+          {"solver_accepted_steps", r.solver_accepted_steps},
           {"features", r.num_features},
           {"tracked", f.num_tracked},
           {"stereo", f.num_stereo},

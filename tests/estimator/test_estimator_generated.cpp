@@ -4,6 +4,7 @@
 // a 0.3 s IMU gap, a missing image) is reported and survived.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "walkvio/core/so3.hpp"
@@ -19,9 +20,12 @@ namespace {
 struct GeneratedRun {
   std::vector<StampedPose> estimate, truth;
   int resets = 0;
+  int solves = 0;                    ///< frames whose solve tried at least one step
+  int stalled_solves = 0;            ///< of those, the ones that accepted none
+  int inconsistent_step_counts = 0;  ///< frames with more accepted or tried steps than possible
   TimeNs first_state_after_start_ns = -1;
-  double td_s = 0.0;     ///< final time offset estimate
-  Se3 T_body_cam0;       ///< final extrinsics estimate
+  double td_s = 0.0;  ///< final time offset estimate
+  Se3 T_body_cam0;    ///< final extrinsics estimate
   Se3 T_body_cam0_true;
 };
 
@@ -55,6 +59,14 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
   const TimeNs t0 = config.sensors.start_time_ns;
   pipeline.setFrameCallback([&](const PipelineFrame& f) {
     if (f.result.status == EstimatorStatus::kReset) ++run.resets;
+    if (f.result.solver_accepted_steps > f.result.solver_tried_steps ||
+        f.result.solver_tried_steps >= std::max(f.result.solver_iterations, 1)) {
+      ++run.inconsistent_step_counts;
+    }
+    if (f.result.solver_tried_steps > 0) {
+      ++run.solves;
+      if (f.result.solver_accepted_steps == 0) ++run.stalled_solves;
+    }
     if (!f.result.state) return;
     if (run.first_state_after_start_ns < 0) run.first_state_after_start_ns = f.result.t_ns - t0;
     run.estimate.push_back({f.result.t_ns, f.result.state->T_world_body});
@@ -97,6 +109,19 @@ TEST(EstimatorOnGeneratedWalk, TracksACircleToCentimetresAndCatchesABrokenEstima
   const eval::EvalResult b = eval::evaluate(broken.truth, broken.estimate);
   std::cout << "without IMU factors: ATE rmse " << b.ate_trans_m.rmse << " m\n";
   EXPECT_GT(b.ate_trans_m.rmse, kBound);
+}
+
+// The solver's step counts in the frame results. A solve that tries steps and accepts none leaves
+// the window where the prediction put it. That happens when a Gauss-Newton step takes a far
+// point's inverse depth through 0, where the reprojection factor cannot be evaluated, and the
+// trust region retries the same step: 4 of the 191 solves of this walk accept no step, 12 end on
+// such a failed step (docs/speed.md, session 9). The bound guards against more.
+TEST(EstimatorOnGeneratedWalk, CountsTheSolverStepsAndMostSolvesTakeOne) {
+  const GeneratedRun run = runGenerated(true);
+  ASSERT_GT(run.solves, 150);
+  EXPECT_EQ(run.inconsistent_step_counts, 0);
+  std::cout << run.stalled_solves << " of " << run.solves << " solves accepted no step\n";
+  EXPECT_LE(run.stalled_solves, run.solves / 20);
 }
 
 TEST(EstimatorOnGeneratedWalk, SurvivesANanSampleAnImuGapAndAMissingImage) {

@@ -36,6 +36,14 @@ namespace {
 
 constexpr double kMaxPreintegrationS = 10.0;  // longer IMU intervals carry no useful constraint
 
+/// Adds the summary's tried and accepted steps (iteration 0 is the starting point) to result.
+void countSteps(const ceres::Solver::Summary& summary, FrameResult& result) {
+  for (std::size_t k = 1; k < summary.iterations.size(); ++k) {
+    ++result.solver_tried_steps;
+    if (summary.iterations[k].step_is_successful) ++result.solver_accepted_steps;
+  }
+}
+
 FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
                                 const FeatureFrameObservation& obs, bool right,
                                 const Eigen::Matrix2d& sqrt_info) {
@@ -629,6 +637,7 @@ bool Estimator::optimize(FrameResult& result) {
   const Stopwatch solve_time;
   ceres::Solve(solver_options, &problem, &summary);
   result.solver_iterations = static_cast<int>(summary.iterations.size());
+  countSteps(summary, result);
   log::debug(
       "solve at {} ns: {} residual blocks, {} iterations ({} successful), cost {:.6g} -> {:.6g}, "
       "last iteration -{:.2e} of the cost; ms: preprocess {:.2f}, "
@@ -658,6 +667,7 @@ bool Estimator::optimize(FrameResult& result) {
     ceres::Solver::Summary second;
     ceres::Solve(solver_options, &problem, &second);
     result.solver_iterations += static_cast<int>(second.iterations.size());
+    countSteps(second, result);
     summary = second;
   }
   holdGauge(oldest_before);

@@ -51,12 +51,16 @@ struct FrameResult {
   EstimatorStatus status = EstimatorStatus::kInitializing;
   bool keyframe = false;
   std::optional<EstimatorState> state;  ///< body state at the frame (once initialized)
-  double build_ms = 0.0;             ///< factor construction before the solve
+  double build_ms = 0.0;                ///< factor construction before the solve
   double solver_ms = 0.0;
   double marginalization_ms = 0.0;
-  double estimator_ms = 0.0;         ///< the whole frame in the estimator: the three above and
-                                     ///< the bookkeeping (triangulation, outliers, propagation)
+  double estimator_ms = 0.0;  ///< the whole frame in the estimator: the three above and
+                              ///< the bookkeeping (triangulation, outliers, propagation)
   int solver_iterations = 0;
+  /// Solver steps that were tried (iterations after the first) and accepted: a solve that tried
+  /// steps and accepted none left the window where the prediction put it.
+  int solver_tried_steps = 0;
+  int solver_accepted_steps = 0;
   int num_features = 0;         ///< features of this frame
   int num_window_features = 0;  ///< features in the optimization
   int leg_factors = 0;          ///< leg factors in the optimization
@@ -66,7 +70,7 @@ struct FrameResult {
   /// Lambda / lambda_ref after clamping (body axes, see adaptive_weight.hpp).
   Eigen::Matrix3d gamma = Eigen::Matrix3d::Identity();
   Eigen::Vector3d gamma_eigenvalues = Eigen::Vector3d::Ones();
-  std::string message;          ///< reason of a reset, etc.
+  std::string message;  ///< reason of a reset, etc.
 };
 
 class Estimator {
@@ -181,11 +185,11 @@ class Estimator {
   int reset_count_ = 0;
   int lost_frames_ = 0;
   std::optional<TimeNs> vision_lost_since_;  ///< set: in the leg-inertial fall-back (kLegInertial)
-  int unusable_images_ = 0;             ///< consecutive frames whose image was refused
+  int unusable_images_ = 0;                  ///< consecutive frames whose image was refused
   std::optional<TimeNs> unusable_since_;
-  std::deque<EstimatorState> recent_states_;  ///< output states, newest last (rememberState)
+  std::deque<EstimatorState> recent_states_;      ///< output states, newest last (rememberState)
   std::optional<EstimatorState> restart_anchor_;  ///< the state the last reset restarted from
-  std::optional<EstimatorState> restart_from_;                  ///< last good state after a reset
+  std::optional<EstimatorState> restart_from_;    ///< last good state after a reset
   Eigen::Vector3d bias_prior_accel_ = Eigen::Vector3d::Zero();  ///< biases the first window is
   Eigen::Vector3d bias_prior_gyro_ = Eigen::Vector3d::Zero();   ///< held to (before any prior)
 
