@@ -79,7 +79,7 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   adaptive:                       # walk-vio's weight Gamma (design 2.4)
     gamma_form: isotropic         # isotropic: sqrt(max Lambda) I; paper: P Lambda^1/2; principal: Lambda^1/2 P^T
     lambda_ref_px2: 1.0           # Lambda / lambda_ref = 1 gives weight 1 [px^2]; 1 = the paper's raw eigenvalues
-    gamma_min: 1.0                # clamp of sqrt(Lambda / lambda_ref): legs never weaker than vio-leg
+    gamma_min: 10.0               # clamp of sqrt(Lambda / lambda_ref), below (tuned: docs/legs.md)
     gamma_max: 30.0               # large motion: sqrt(Lambda_max) ~ 24-27 on the generated NMPC walks
     min_frames: 3                 # fewer window frames with motion: Gamma = I
   contact:                        # where contacts come from

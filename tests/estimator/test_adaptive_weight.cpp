@@ -92,6 +92,7 @@ TEST(AdaptiveWeight, LargerWalkingMotionGivesLargerWeights) {
   // keeps the fixed weight, large raises it.
   AdaptiveWeightOptions d;
   d.lambda_ref_px2 = 20.0;
+  d.gamma_min = 1.0;
   d.gamma_max = 4.0;
   const AdaptiveWeight small_d = computeAdaptiveWeight(motions(3, 11, 0.5, 0.5, 0.0), forwardCamera(), d);
   const AdaptiveWeight large_d = computeAdaptiveWeight(motions(3, 11, 3.0, 3.0, 0.0), forwardCamera(), d);

@@ -111,17 +111,17 @@ TEST(EstimatorOnGeneratedWalk, TracksACircleToCentimetresAndCatchesABrokenEstima
   EXPECT_GT(b.ate_trans_m.rmse, kBound);
 }
 
-// The solver's step counts in the frame results. A solve that tries steps and accepts none leaves
-// the window where the prediction put it. That happens when a Gauss-Newton step takes a far
-// point's inverse depth through 0, where the reprojection factor cannot be evaluated, and the
-// trust region retries the same step: 4 of the 191 solves of this walk accept no step, 12 end on
-// such a failed step (docs/speed.md, session 9). The bound guards against more.
-TEST(EstimatorOnGeneratedWalk, CountsTheSolverStepsAndMostSolvesTakeOne) {
+// The solver's step counts in the frame results, and no solve that tries steps accepts none. One
+// did when a Gauss-Newton step took a far point's inverse depth through 0, where the reprojection
+// factor could not be evaluated: the trust region retried the same step until the iterations ran
+// out and left the window at the prediction (4 of the 191 solves of this walk; docs/speed.md,
+// session 9). The residual is now defined through lambda = 0.
+TEST(EstimatorOnGeneratedWalk, CountsTheSolverStepsAndEverySolveTakesOne) {
   const GeneratedRun run = runGenerated(true);
   ASSERT_GT(run.solves, 150);
   EXPECT_EQ(run.inconsistent_step_counts, 0);
   std::cout << run.stalled_solves << " of " << run.solves << " solves accepted no step\n";
-  EXPECT_LE(run.stalled_solves, run.solves / 20);
+  EXPECT_LE(run.stalled_solves, run.solves / 100);
 }
 
 TEST(EstimatorOnGeneratedWalk, SurvivesANanSampleAnImuGapAndAMissingImage) {

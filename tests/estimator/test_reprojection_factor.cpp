@@ -1,6 +1,9 @@
 #include <ceres/loss_function.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 #include "random_states.hpp"
 #include "walkvio/estimator/factors/reprojection_factor.hpp"
 #include "walkvio/estimator/jacobian_check.hpp"
@@ -50,7 +53,42 @@ TEST(Reprojection, ResidualVanishesForConsistentObservations) {
   ASSERT_TRUE(
       reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, s.T_b_c1, s.lambda, s.td, &r));
   EXPECT_LT(r.norm(), 1e-9);
-  EXPECT_FALSE(reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, s.T_b_c1, -0.2, s.td, &r));
+}
+
+// A solver step may take a far point's inverse depth through 0: the residual must exist there and
+// be continuous, and at lambda = 0 it is the anchor ray's, at infinity, where only the rotations
+// count. A ray that leaves the observing camera backwards has none.
+TEST(Reprojection, ResidualIsContinuousThroughInfiniteDepthAndUndefinedBehindTheCamera) {
+  testing::RandomStates rs(4);
+  const StereoScene s = makeScene(rs, false, false, 0.01);
+  Eigen::Vector2d r_minus, r_zero, r_plus;
+  ASSERT_TRUE(
+      reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, s.T_b_c1, -1e-8, s.td, &r_minus));
+  ASSERT_TRUE(
+      reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, s.T_b_c1, 0.0, s.td, &r_zero));
+  ASSERT_TRUE(
+      reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, s.T_b_c1, 1e-8, s.td, &r_plus));
+  EXPECT_LT((r_minus - r_zero).norm(), 1e-6);
+  EXPECT_LT((r_plus - r_zero).norm(), 1e-6);
+
+  const Eigen::Matrix3d R_o_a =
+      (s.T_w_bj * s.T_b_c1).rotation().transpose() * (s.T_w_bi * s.T_b_c0).rotation();
+  Eigen::Vector3d x_i = s.obs.x_i;
+  x_i.head<2>() -= (s.td - s.obs.td_i_s) * s.obs.velocity_i;
+  const Eigen::Vector3d ray_o = R_o_a * x_i;
+  Eigen::Vector2d x_j = s.obs.x_j.head<2>();
+  x_j -= (s.td - s.obs.td_j_s) * s.obs.velocity_j;
+  const Eigen::Vector2d expected = s.obs.sqrt_information * (ray_o.head<2>() / ray_o.z() - x_j);
+  EXPECT_LT((r_zero - expected).norm(), 1e-12);
+
+  // The observing camera turned by pi about its x axis looks the other way.
+  const Se3 turned =
+      s.T_b_c1 * Se3(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())),
+                     Eigen::Vector3d::Zero());
+  Eigen::Vector2d r;
+  EXPECT_FALSE(
+      reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, turned, s.lambda, s.td, &r));
+  EXPECT_FALSE(reprojectionResidual(s.obs, s.T_w_bi, s.T_w_bj, s.T_b_c0, turned, 0.0, s.td, &r));
 }
 
 TEST(Reprojection, WeightingScalesTheResidualAndJacobians) {

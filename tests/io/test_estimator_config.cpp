@@ -78,13 +78,14 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
   legs::ContactOptions c;
   loadEstimatorConfig(writeConfig("legs.yaml",
                                   "legs:\n  weight: 2.5\n  loss: huber\n  gate: false\n"
-                                  "  adaptive:\n    gamma_form: principal\n    gamma_max: 3\n"
+                                  "  adaptive:\n    gamma_form: principal\n    gamma_min: 2\n    gamma_max: 3\n"
                                   "  contact:\n    source: force\n    force_on_N: 30\n"),
                       o, t, &c);
   EXPECT_EQ(o.legs.weight, 2.5);
   EXPECT_EQ(o.legs.loss, estimator::RobustLoss::kHuber);
   EXPECT_FALSE(o.legs.gate);
   EXPECT_EQ(o.legs.adaptive_weight.form, estimator::GammaForm::kPrincipal);
+  EXPECT_EQ(o.legs.adaptive_weight.gamma_min, 2.0);
   EXPECT_EQ(o.legs.adaptive_weight.gamma_max, 3.0);
   EXPECT_EQ(c.source, legs::ContactSource::kForce);
   EXPECT_EQ(c.force_on_N, 30.0);

@@ -35,7 +35,7 @@ struct AdaptiveWeightOptions {
   GammaForm form = GammaForm::kIsotropic;
   /// reference variance sum [px^2]: Lambda = lambda_ref -> weight 1 (1: the paper's raw Lambda)
   double lambda_ref_px2 = 1.0;
-  double gamma_min = 1.0;   ///< clamp of sqrt(Lambda / lambda_ref), below (1: never below vio-leg)
+  double gamma_min = 10.0;  ///< clamp of sqrt(Lambda / lambda_ref), below (tuned: docs/legs.md)
   double gamma_max = 30.0;  ///< ... and above
   int min_frames = 3;            ///< fewer frames with motion: Gamma = I
 };

@@ -9,74 +9,79 @@ namespace walkvio::estimator {
 
 namespace {
 
-/// The anchored point carried into body j: what every observing camera of frame j shares.
+/// The anchored point carried into body j, in homogeneous form: every point of the chain times
+/// lambda, H = lambda P, so the translations are scaled by lambda and x_i is not divided by it:
+///   H_bi = R_b_ca x_i + lambda t_b_ca,  H_bj = R_bj_w (R_w_bi H_bi + lambda (p_i - p_j)).
+/// The projection H.xy / H.z equals P.xy / P.z for lambda > 0 and goes on smoothly through
+/// lambda = 0 (a point at infinity) to lambda < 0: a Gauss-Newton step that takes a far point's
+/// lambda through 0 can be evaluated (and judged by its cost) instead of failing the whole step.
 struct AnchoredPoint {
   Eigen::Vector3d x_i;  ///< anchor observation at td
   double lambda;
   Eigen::Matrix3d R_w_bi, R_bj_w, R_b_ca;
-  Eigen::Vector3d P_a, P_bi, P_bj;
+  Eigen::Vector3d H_bi, H_bj;
+  Eigen::Vector3d dH_bj_dlambda;  ///< R_bj_w (R_w_bi t_b_ca + p_i - p_j)
 };
 
-bool anchorPoint(const FeatureObservationPair& obs, const Se3& T_w_bi, const Se3& T_w_bj,
+void anchorPoint(const FeatureObservationPair& obs, const Se3& T_w_bi, const Se3& T_w_bj,
                  const Se3& T_b_ca, double lambda, double td, AnchoredPoint* p) {
-  if (!(lambda > 0.0)) return false;
   p->x_i = obs.x_i;
   p->x_i.head<2>() -= (td - obs.td_i_s) * obs.velocity_i;
   p->lambda = lambda;
   p->R_w_bi = T_w_bi.rotation();
   p->R_bj_w = T_w_bj.rotation().transpose();
   p->R_b_ca = T_b_ca.rotation();
-  p->P_a = p->x_i / lambda;
-  p->P_bi = p->R_b_ca * p->P_a + T_b_ca.translation();
-  const Eigen::Vector3d P_w = p->R_w_bi * p->P_bi + T_w_bi.translation();
-  p->P_bj = p->R_bj_w * (P_w - T_w_bj.translation());
-  return true;
+  p->H_bi = p->R_b_ca * p->x_i + lambda * T_b_ca.translation();
+  const Eigen::Vector3d dp = T_w_bi.translation() - T_w_bj.translation();
+  p->H_bj = p->R_bj_w * (p->R_w_bi * p->H_bi + lambda * dp);
+  p->dH_bj_dlambda = p->R_bj_w * (p->R_w_bi * T_b_ca.translation() + dp);
 }
 
-/// The residual of observing camera o (observation obs.x_j) and its Jacobians.
+/// The residual of observing camera o (observation obs.x_j) and its Jacobians. False when the
+/// point's ray is not in front of the camera: H_o = R_o_b (H_bj - lambda t_b_co) needs H_o.z > 0.
 bool observe(const AnchoredPoint& p, const FeatureObservationPair& obs, const Se3& T_b_co,
              double td, Eigen::Vector2d* r, ReprojectionJacobians* J) {
   using so3::hat;
   const Eigen::Matrix3d R_o_b = T_b_co.rotation().transpose();
-  const Eigen::Vector3d P_o = R_o_b * (p.P_bj - T_b_co.translation());
-  if (!(P_o.z() > 1e-9)) return false;
+  const Eigen::Vector3d H_o = R_o_b * (p.H_bj - p.lambda * T_b_co.translation());
+  if (!(H_o.z() > 1e-9) || !std::isfinite(p.lambda)) return false;
   Eigen::Vector2d x_j = obs.x_j.head<2>();
   x_j -= (td - obs.td_j_s) * obs.velocity_j;
 
-  *r = obs.sqrt_information * (P_o.head<2>() / P_o.z() - x_j);
+  *r = obs.sqrt_information * (H_o.head<2>() / H_o.z() - x_j);
   if (J == nullptr) return true;
 
-  // d(x/z, y/z)/dP, weighted.
+  // d(x/z, y/z)/dH, weighted.
   Eigen::Matrix<double, 2, 3> D;
-  const double iz = 1.0 / P_o.z();
-  D << iz, 0.0, -P_o.x() * iz * iz, 0.0, iz, -P_o.y() * iz * iz;
+  const double iz = 1.0 / H_o.z();
+  D << iz, 0.0, -H_o.x() * iz * iz, 0.0, iz, -H_o.y() * iz * iz;
   D = obs.sqrt_information * D;
 
   const Eigen::Matrix3d R_o_w = R_o_b * p.R_bj_w;
   const Eigen::Matrix3d R_o_bi = R_o_w * p.R_w_bi;  // camera o of j <- body i
 
-  // Pose i: P_w = R_w_bi Exp(dth) P_bi + p_i + dp.
+  // Pose i: H_w = R_w_bi Exp(dth) H_bi + lambda (p_i + dp).
   const Eigen::Matrix<double, 2, 3> D_R_o_w = D * R_o_w;
-  J->pose_i.leftCols<3>() = D_R_o_w;
-  J->pose_i.rightCols<3>() = D * (-R_o_bi * hat(p.P_bi));
-  // Pose j: P_bj = Exp(-dth) R_bj_w (P_w - p_j - dp).
-  J->pose_j.leftCols<3>() = -D_R_o_w;
-  J->pose_j.rightCols<3>() = D * R_o_b * hat(p.P_bj);
-  const Eigen::Matrix<double, 2, 3> D_R_o_ca = D * (R_o_bi * p.R_b_ca);  // d r / d P_a
+  J->pose_i.leftCols<3>() = p.lambda * D_R_o_w;
+  J->pose_i.rightCols<3>() = D * (-R_o_bi * hat(p.H_bi));
+  // Pose j: H_bj = Exp(-dth) R_bj_w (H_w - lambda (p_j + dp)).
+  J->pose_j.leftCols<3>() = -p.lambda * D_R_o_w;
+  J->pose_j.rightCols<3>() = D * R_o_b * hat(p.H_bj);
+  const Eigen::Matrix<double, 2, 3> D_R_o_ca = D * (R_o_bi * p.R_b_ca);  // d r / d x_i
   if (J->want_cameras) {
-    // Anchor camera: P_bi = R_b_ca Exp(dth) P_a + t_b_ca + dt.
-    J->cam_a.leftCols<3>() = D * R_o_bi;
-    J->cam_a.rightCols<3>() = -D_R_o_ca * hat(p.P_a);
-    // Observing camera: P_o = Exp(-dth) R_o_b (P_bj - t_b_co - dt).
-    J->cam_o.leftCols<3>() = D * (-R_o_b);
-    J->cam_o.rightCols<3>() = D * hat(P_o);
+    // Anchor camera: H_bi = R_b_ca Exp(dth) x_i + lambda (t_b_ca + dt).
+    J->cam_a.leftCols<3>() = p.lambda * D * R_o_bi;
+    J->cam_a.rightCols<3>() = -D_R_o_ca * hat(p.x_i);
+    // Observing camera: H_o = Exp(-dth) R_o_b (H_bj - lambda (t_b_co + dt)).
+    J->cam_o.leftCols<3>() = -p.lambda * D * R_o_b;
+    J->cam_o.rightCols<3>() = D * hat(H_o);
   }
-  // Inverse depth: dP_a/dlambda = -x_i / lambda^2.
-  J->inverse_depth = D_R_o_ca * (-p.x_i / (p.lambda * p.lambda));
+  // Inverse depth: dH_o/dlambda = R_o_b (dH_bj/dlambda - t_b_co).
+  J->inverse_depth = D * (R_o_b * (p.dH_bj_dlambda - T_b_co.translation()));
   if (J->want_td) {
-    // Time offset: dx_i/dtd = -vel_i (through P_a), dx_j/dtd = -vel_j (enters r with a minus).
+    // Time offset: dx_i/dtd = -vel_i, dx_j/dtd = -vel_j (enters r with a minus).
     const Eigen::Vector3d dxi_dtd(-obs.velocity_i.x(), -obs.velocity_i.y(), 0.0);
-    J->td = D_R_o_ca * (dxi_dtd / p.lambda) + obs.sqrt_information * obs.velocity_j;
+    J->td = D_R_o_ca * dxi_dtd + obs.sqrt_information * obs.velocity_j;
   }
   return true;
 }
@@ -122,8 +127,8 @@ bool reprojectionResidual(const FeatureObservationPair& obs, const Se3& T_w_bi, 
                           const Se3& T_b_ca, const Se3& T_b_co, double lambda, double td,
                           Eigen::Vector2d* r, ReprojectionJacobians* J) {
   AnchoredPoint p;
-  return anchorPoint(obs, T_w_bi, T_w_bj, T_b_ca, lambda, td, &p) &&
-         observe(p, obs, T_b_co, td, r, J);
+  anchorPoint(obs, T_w_bi, T_w_bj, T_b_ca, lambda, td, &p);
+  return observe(p, obs, T_b_co, td, r, J);
 }
 
 bool ReprojectionTwoFrameOneCamFactor::Evaluate(double const* const* parameters, double* residuals,
@@ -209,8 +214,8 @@ bool ReprojectionTwoFrameStereoFactor::Evaluate(double const* const* parameters,
   // Both residuals share the anchor (x_i, td_i and velocity_i are the left pair's).
   AnchoredPoint p;
   Eigen::Vector2d r_left, r_right;
-  if (!anchorPoint(left_, T_w_bi, T_w_bj, T_b_c0, parameters[4][0], td, &p) ||
-      !observe(p, left_, T_b_c0, td, &r_left, jacobians != nullptr ? &J_left : nullptr) ||
+  anchorPoint(left_, T_w_bi, T_w_bj, T_b_c0, parameters[4][0], td, &p);
+  if (!observe(p, left_, T_b_c0, td, &r_left, jacobians != nullptr ? &J_left : nullptr) ||
       !observe(p, right_, T_b_c1, td, &r_right, jacobians != nullptr ? &J_right : nullptr)) {
     return false;
   }

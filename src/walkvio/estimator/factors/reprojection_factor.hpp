@@ -8,6 +8,9 @@
 //   P_w  = T_world_body_i T_body_cam_a P_a
 //   P_o  = (T_world_body_j T_body_cam_o)^-1 P_w               point in camera o of frame j
 //   r    = sqrt_info (P_o.xy / P_o.z - x_j(td).xy)            2-dim, normalized image plane
+// evaluated as H_o = lambda P_o (translations times lambda, x_i not divided), which projects to
+// the same pixel for lambda > 0 and stays defined through lambda = 0 and below: a solver step
+// that takes a far point's lambda through 0 is judged by its cost instead of failing.
 // Three factors (parameter blocks in order, sizes in brackets; poses and extrinsics on the
 // PoseManifold):
 //   TwoFrameOneCam  pose_i [7], pose_j [7], T_body_cam [7], lambda [1], td [1]      (a = o)
@@ -57,7 +60,7 @@ struct ReprojectionJacobians {
 };
 
 /// The weighted residual and, if J is not null, its Jacobians. Returns false (and leaves r
-/// unusable) when the point is behind the observing camera or lambda is not positive.
+/// unusable) when the point's ray is not in front of the observing camera (H_o.z <= 0).
 bool reprojectionResidual(const FeatureObservationPair& obs, const Se3& T_world_body_i,
                           const Se3& T_world_body_j, const Se3& T_body_cam_a,
                           const Se3& T_body_cam_o, double inverse_depth, double td_s,
