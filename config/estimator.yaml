@@ -21,6 +21,7 @@ estimator:
     reprojection_huber_px: 1.0    # Huber threshold on the weighted reprojection residual
     reprojection_sigma_px: 1.5    # pixel noise behind the reprojection weight focal / sigma
     function_tolerance: 1.0e-4    # stop when an iteration lowers the cost by less (Ceres)
+    backend: walkvio              # walkvio: own dogleg + landmark Schur complement; ceres: Ceres DENSE_SCHUR
   keyframe:
     min_parallax_px: 10.0         # mean parallax for a keyframe (VINS keyframe_parallax)
     min_tracked: 20               # fewer tracked features force a keyframe

@@ -4,6 +4,7 @@ walkvio_add_test(test_estimator
     test_imu_factor.cpp
     test_reprojection_factor.cpp
     test_marginalization.cpp
+    test_window_solver.cpp
     test_leg_factor.cpp
     test_adaptive_weight.cpp
     test_triangulation.cpp

@@ -103,6 +103,16 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
   expectConfigError(writeConfig("legkey.yaml", "legs:\n  wieght: 2\n"), "legs.wieght");
 }
 
+TEST(EstimatorConfig, SolverBackend) {
+  estimator::EstimatorOptions o;
+  imu::ImuNoise t;
+  EXPECT_EQ(o.solver.backend, estimator::WindowSolverBackend::kOwn);
+  loadEstimatorConfig(writeConfig("backend.yaml", "estimator:\n  solver:\n    backend: ceres\n"), o, t);
+  EXPECT_EQ(o.solver.backend, estimator::WindowSolverBackend::kCeres);
+  expectConfigError(writeConfig("backend_bad.yaml", "estimator:\n  solver:\n    backend: g2o\n"),
+                    "estimator.solver.backend");
+}
+
 TEST(EstimatorConfig, OnlyPresentKeysChangeTheOptions) {
   estimator::EstimatorOptions o;
   vision::TrackerOptions t;

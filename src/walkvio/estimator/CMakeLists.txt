@@ -12,6 +12,7 @@ walkvio_add_library(estimator
     jacobian_check.cpp
     feature_manager.cpp
     initialization.cpp
+    window_solver.cpp
     estimator.cpp
     estimator_legs.cpp
     vio_pipeline.cpp

@@ -15,6 +15,7 @@
 #include "walkvio/estimator/factors/imu_factor.hpp"
 #include "walkvio/estimator/factors/reprojection_factor.hpp"
 #include "walkvio/estimator/initialization.hpp"
+#include "walkvio/estimator/window_solver.hpp"
 
 namespace walkvio::estimator {
 
@@ -37,11 +38,11 @@ namespace {
 constexpr double kMaxPreintegrationS = 10.0;  // longer IMU intervals carry no useful constraint
 
 /// Adds the summary's tried and accepted steps (iteration 0 is the starting point) to result.
-void countSteps(const ceres::Solver::Summary& summary, FrameResult& result) {
-  for (std::size_t k = 1; k < summary.iterations.size(); ++k) {
-    ++result.solver_tried_steps;
-    if (summary.iterations[k].step_is_successful) ++result.solver_accepted_steps;
-  }
+void countSteps(const WindowSolverSummary& summary, FrameResult& result) {
+  // Iterations as Ceres counts them: the start point and every step tried.
+  result.solver_iterations += 1 + summary.tried_steps;
+  result.solver_tried_steps += summary.tried_steps;
+  result.solver_accepted_steps += summary.accepted_steps;
 }
 
 FeatureObservationPair makePair(const FeatureFrameObservation& anchor,
@@ -508,48 +509,42 @@ bool Estimator::optimize(FrameResult& result) {
     }
   }
 
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  // Every block and factor is built here from the window, so Ceres' per-AddResidualBlock checks
-  // (block sizes, duplicate blocks) only cost time.
-  problem_options.disable_all_safety_checks = true;
-  ceres::Problem problem(problem_options);
+  WindowSolver solver;
   PoseManifold* manifold = &pose_manifold_;
   for (int i = 0; i <= newest_; ++i) {
-    problem.AddParameterBlock(window_.pose[static_cast<std::size_t>(i)].data(), 7, manifold);
-    problem.AddParameterBlock(window_.speed_bias[static_cast<std::size_t>(i)].data(), 9);
+    solver.addStateBlock(window_.pose[static_cast<std::size_t>(i)].data(), 7, manifold);
+    solver.addStateBlock(window_.speed_bias[static_cast<std::size_t>(i)].data(), 9);
     if (!options_.use_imu) {
-      problem.SetParameterBlockConstant(window_.speed_bias[static_cast<std::size_t>(i)].data());
+      solver.setBlockConstant(window_.speed_bias[static_cast<std::size_t>(i)].data());
     }
   }
   for (auto& ext : window_.T_body_cam) {
-    problem.AddParameterBlock(ext.data(), 7, manifold);
-    if (!options_.estimate_extrinsics) problem.SetParameterBlockConstant(ext.data());
+    solver.addStateBlock(ext.data(), 7, manifold);
+    if (!options_.estimate_extrinsics) solver.setBlockConstant(ext.data());
   }
-  problem.AddParameterBlock(window_.td.data(), 1);
+  solver.addStateBlock(window_.td.data(), 1);
   if (!options_.estimate_td) {
-    problem.SetParameterBlockConstant(window_.td.data());
+    solver.setBlockConstant(window_.td.data());
   } else {
     // Far from the truth td has spurious minima (feature velocity x td absorbs the motion).
-    problem.SetParameterLowerBound(window_.td.data(), 0, options_.td_s - options_.max_td_change_s);
-    problem.SetParameterUpperBound(window_.td.data(), 0, options_.td_s + options_.max_td_change_s);
+    solver.setBounds(window_.td.data(), 0, options_.td_s - options_.max_td_change_s,
+                     options_.td_s + options_.max_td_change_s);
   }
 
   if (prior_) {
-    problem.AddResidualBlock(new MarginalizationFactor(prior_), nullptr, prior_blocks_);
+    solver.addResidual(std::make_unique<MarginalizationFactor>(prior_), nullptr, prior_blocks_);
   } else if (options_.use_imu) {
     // First window: anchor the biases of its oldest frame (marginalized into the prior later).
-    problem.AddResidualBlock(makeBiasPrior().release(), nullptr, window_.speed_bias[0].data());
+    solver.addResidual(makeBiasPrior(), nullptr, {window_.speed_bias[0].data()});
   }
   for (int i = 1; i <= newest_ && options_.use_imu; ++i) {
     const auto& pre = *window_.preintegration[static_cast<std::size_t>(i)];
     if (pre.deltaTimeS() > kMaxPreintegrationS) continue;
-    problem.AddResidualBlock(new ImuFactor(pre, g_world), nullptr,
-                             window_.pose[static_cast<std::size_t>(i - 1)].data(),
-                             window_.speed_bias[static_cast<std::size_t>(i - 1)].data(),
-                             window_.pose[static_cast<std::size_t>(i)].data(),
-                             window_.speed_bias[static_cast<std::size_t>(i)].data());
+    solver.addResidual(std::make_unique<ImuFactor>(pre, g_world), nullptr,
+                       {window_.pose[static_cast<std::size_t>(i - 1)].data(),
+                        window_.speed_bias[static_cast<std::size_t>(i - 1)].data(),
+                        window_.pose[static_cast<std::size_t>(i)].data(),
+                        window_.speed_bias[static_cast<std::size_t>(i)].data()});
   }
 
   const Eigen::Matrix2d sqrt_info = options_.focal_length_px /
@@ -575,6 +570,7 @@ bool Estimator::optimize(FrameResult& result) {
     inverse_depth_.push_back({{1.0 / track.depth_m}});
     inverse_depth_ids_.push_back(id);
     double* lambda = inverse_depth_.back().data();
+    solver.addLandmarkBlock(lambda);
     const std::size_t a = static_cast<std::size_t>(track.anchor_frame);
     const FeatureFrameObservation& anchor = track.observations.front();
     for (std::size_t k = 0; k < track.observations.size(); ++k) {
@@ -584,9 +580,8 @@ bool Estimator::optimize(FrameResult& result) {
           anchor, obs, k == 0, sqrt_info, options_.solver.reprojection_huber_px,
           {window_.pose[a].data(), window_.pose[j].data(), ext0, ext1, lambda, td});
       if (!term) continue;
-      problem.AddResidualBlock(term->cost.release(),
-                               term->robust ? reprojection_loss_.get() : nullptr,
-                               term->blocks.data(), term->num_blocks);
+      solver.addResidual(std::move(term->cost), term->robust ? reprojection_loss_.get() : nullptr,
+                         {term->blocks.begin(), term->blocks.begin() + term->num_blocks});
     }
   }
   for (const std::uint64_t id : behind_camera) features_.features().at(id).failed = true;
@@ -596,87 +591,57 @@ bool Estimator::optimize(FrameResult& result) {
   result.gamma = leg_weight_.gamma;
   result.gamma_eigenvalues = leg_weight_.lambda_scaled;
   std::vector<LegTerm> leg_terms;
-  std::vector<ceres::ResidualBlockId> leg_blocks;
+  std::vector<std::optional<WindowSolver::ResidualId>> leg_blocks;
   for (int j = 1; j <= newest_; ++j) {
     for (LegTerm& term : legFactors(j)) {
-      leg_blocks.push_back(
-          problem.AddResidualBlock(new LegFactor(term.pair), term.loss.get(),
-                                   window_.pose[static_cast<std::size_t>(j - 1)].data(),
-                                   window_.pose[static_cast<std::size_t>(j)].data()));
+      leg_blocks.emplace_back(
+          solver.addResidual(std::make_unique<LegFactor>(term.pair), term.loss.get(),
+                             {window_.pose[static_cast<std::size_t>(j - 1)].data(),
+                              window_.pose[static_cast<std::size_t>(j)].data()}));
       leg_terms.push_back(std::move(term));
     }
   }
   result.build_ms = build_time.elapsedMs();
 
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_SCHUR;
-  // The Schur ordering is known (landmarks first, then the frames' states), so Ceres need not
-  // search for an independent set each solve. (Without landmarks, as in leg-inertial, Ceres
-  // picks its own.)
-  if (!inverse_depth_.empty()) {
-    // A group is a std::set ordered by address, so every frame block gets a group of its own:
-    // one group would order the reduced system by heap layout and make runs differ in the last bit.
-    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-    for (auto& lambda : inverse_depth_) ordering->AddElementToGroup(lambda.data(), 0);
-    int group = 1;
-    for (int i = 0; i <= newest_; ++i) {
-      ordering->AddElementToGroup(window_.pose[static_cast<std::size_t>(i)].data(), group++);
-      ordering->AddElementToGroup(window_.speed_bias[static_cast<std::size_t>(i)].data(), group++);
-    }
-    for (auto& ext : window_.T_body_cam) ordering->AddElementToGroup(ext.data(), group++);
-    ordering->AddElementToGroup(window_.td.data(), group);
-    solver_options.linear_solver_ordering = std::move(ordering);
-  }
-  solver_options.trust_region_strategy_type = ceres::DOGLEG;
+  WindowSolverOptions solver_options;
+  solver_options.backend = options_.solver.backend;
   solver_options.max_num_iterations = options_.solver.max_num_iterations;
-  solver_options.max_solver_time_in_seconds = options_.solver.max_solver_time_s;
+  solver_options.max_solver_time_s = options_.solver.max_solver_time_s;
   solver_options.function_tolerance = options_.solver.function_tolerance;
-  solver_options.num_threads = 1;
-  ceres::Solver::Summary summary;
   const NavState oldest_before = window_.nav(0);
   const Stopwatch solve_time;
-  ceres::Solve(solver_options, &problem, &summary);
-  result.solver_iterations = static_cast<int>(summary.iterations.size());
+  WindowSolverSummary summary = solver.solve(solver_options);
   countSteps(summary, result);
   log::debug(
-      "solve at {} ns: {} residual blocks, {} iterations ({} successful), cost {:.6g} -> {:.6g}, "
-      "last iteration -{:.2e} of the cost; ms: preprocess {:.2f}, "
-      "residuals {:.2f}, jacobians {:.2f}, linear solver {:.2f}, total {:.2f}",
+      "solve at {} ns: {} residual blocks, {} steps ({} accepted), cost {:.6g} -> {:.6g}, "
+      "last step -{:.2e} of the cost; ms: evaluation {:.2f}, linear solver {:.2f}, total {:.2f}",
       window_.t_ns[static_cast<std::size_t>(newest_)], summary.num_residual_blocks,
-      summary.iterations.size(), summary.num_successful_steps, summary.initial_cost,
-      summary.final_cost,
-      summary.iterations.empty() || summary.final_cost <= 0.0
-          ? 0.0
-          : summary.iterations.back().cost_change / summary.final_cost,
-      1e3 * summary.preprocessor_time_in_seconds, 1e3 * summary.residual_evaluation_time_in_seconds,
-      1e3 * summary.jacobian_evaluation_time_in_seconds,
-      1e3 * summary.linear_solver_time_in_seconds, 1e3 * summary.total_time_in_seconds);
+      summary.tried_steps, summary.accepted_steps, summary.initial_cost, summary.final_cost,
+      summary.last_relative_cost_change, summary.evaluation_ms, summary.linear_solver_ms,
+      summary.total_ms);
   // Slip gate: a foot whose residual is implausible at the solution did not stay put; its
   // interval is marked as not in contact (for good) and the window is solved again without it.
   bool gated = false;
   for (std::size_t t = 0; t < leg_terms.size() && options_.legs.gate; ++t) {
     if (legChi2(leg_terms[t]) <= options_.legs.gate_chi2) continue;
-    problem.RemoveResidualBlock(leg_blocks[t]);
-    leg_blocks[t] = nullptr;
+    solver.removeResidual(*leg_blocks[t]);
+    leg_blocks[t].reset();
     window_.feet[static_cast<std::size_t>(leg_terms[t].slot_j)]
         .contact_since_previous[static_cast<std::size_t>(leg_terms[t].leg)] = false;
     ++result.leg_factors_gated;
     gated = true;
   }
   if (gated) {
-    ceres::Solver::Summary second;
-    ceres::Solve(solver_options, &problem, &second);
-    result.solver_iterations += static_cast<int>(second.iterations.size());
-    countSteps(second, result);
-    summary = second;
+    summary = solver.solve(solver_options);
+    countSteps(summary, result);
   }
   holdGauge(oldest_before);
   result.solver_ms = solve_time.elapsedMs();
-  for (const ceres::ResidualBlockId id : leg_blocks) {
-    if (id == nullptr) continue;
+  for (const auto& id : leg_blocks) {
+    if (!id) continue;
     ++result.leg_factors;
     double cost = 0.0;
-    if (problem.EvaluateResidualBlock(id, true, &cost, nullptr, nullptr)) result.leg_cost += cost;
+    if (solver.residualCost(*id, &cost)) result.leg_cost += cost;
   }
 
   auto& tracks = features_.features();
@@ -689,7 +654,7 @@ bool Estimator::optimize(FrameResult& result) {
       track.failed = true;
     }
   }
-  return summary.IsSolutionUsable();
+  return summary.usable;
 }
 
 std::unique_ptr<ceres::CostFunction> Estimator::makeBiasPrior() const {

@@ -6,6 +6,7 @@
 
 #include "walkvio/core/se3.hpp"
 #include "walkvio/estimator/adaptive_weight.hpp"
+#include "walkvio/estimator/window_solver.hpp"
 #include "walkvio/imu/imu_noise.hpp"
 
 namespace walkvio::estimator {
@@ -23,6 +24,10 @@ struct SolverOptions {
   double function_tolerance = 1e-4;
   double reprojection_huber_px = 1.0;  ///< Huber threshold on the weighted reprojection residual
   double reprojection_sigma_px = 1.5;  ///< pixel noise behind the reprojection weight focal/sigma
+  /// walkvio (kOwn): WindowSolver's dogleg with the landmark Schur complement, the same steps as
+  /// Ceres at about half the time; ceres: Ceres' DENSE_SCHUR dogleg. A problem with bounds (td
+  /// estimated online) is always solved by Ceres.
+  WindowSolverBackend backend = WindowSolverBackend::kOwn;
 };
 
 struct KeyframeOptions {

@@ -171,6 +171,15 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   solver.read("reprojection_huber_px", o.solver.reprojection_huber_px);
   solver.read("reprojection_sigma_px", o.solver.reprojection_sigma_px);
   solver.read("function_tolerance", o.solver.function_tolerance);
+  std::string backend = o.solver.backend == estimator::WindowSolverBackend::kCeres ? "ceres" : "walkvio";
+  solver.read("backend", backend);
+  if (backend == "walkvio") {
+    o.solver.backend = estimator::WindowSolverBackend::kOwn;
+  } else if (backend == "ceres") {
+    o.solver.backend = estimator::WindowSolverBackend::kCeres;
+  } else {
+    throw ConfigError(path, "estimator.solver.backend", "'" + backend + "' is not walkvio or ceres");
+  }
   solver.finish();
   Section key = est.section("keyframe");
   key.read("min_parallax_px", o.keyframe.min_parallax_px);
