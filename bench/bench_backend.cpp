@@ -426,12 +426,15 @@ double percentile(std::vector<double> v, double q) {
   return v[i];
 }
 
-/// The estimator over the sequence; arg 0: vio, 1: walk-vio (leg factors, adaptive weight).
+/// The estimator over the sequence; first arg 0: vio, 1: walk-vio (leg factors, adaptive
+/// weight); second arg 0: the own window solver (default), 1: Ceres.
 void BM_BackendWindow(benchmark::State& state) {
   const Sequence& seq = sequence();
   est::EstimatorOptions options = seq.options;
   options.legs.enabled = state.range(0) == 1;
   options.legs.adaptive = state.range(0) == 1;
+  options.solver.backend =
+      state.range(1) == 1 ? est::WindowSolverBackend::kCeres : est::WindowSolverBackend::kOwn;
   std::vector<double> solver, build, marg;
   double iterations = 0.0, backend_ms = 0.0;
   int tracking_frames = 0, runs = 0;
@@ -470,6 +473,12 @@ void BM_BackendWindow(benchmark::State& state) {
   state.counters["iterations"] = iterations / tracking_frames;
   state.counters["tracking_frames"] = static_cast<double>(tracking_frames) / runs;
 }
-BENCHMARK(BM_BackendWindow)->Arg(0)->Arg(1)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BackendWindow)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -37,6 +37,7 @@ TEST(EstimatorConfig, ShippedFileHoldsTheDefaults) {
   EXPECT_EQ(o.solver.max_num_iterations, d.solver.max_num_iterations);
   EXPECT_EQ(o.solver.max_solver_time_s, d.solver.max_solver_time_s);
   EXPECT_EQ(o.solver.function_tolerance, d.solver.function_tolerance);
+  EXPECT_EQ(o.solver.backend, d.solver.backend);
   EXPECT_EQ(o.keyframe.min_parallax_px, d.keyframe.min_parallax_px);
   EXPECT_EQ(o.failure.max_position_jump_m, d.failure.max_position_jump_m);
   EXPECT_EQ(o.initial_accel_bias_sigma, d.initial_accel_bias_sigma);
@@ -105,7 +106,7 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
 
 TEST(EstimatorConfig, SolverBackend) {
   estimator::EstimatorOptions o;
-  imu::ImuNoise t;
+  vision::TrackerOptions t;
   EXPECT_EQ(o.solver.backend, estimator::WindowSolverBackend::kOwn);
   loadEstimatorConfig(writeConfig("backend.yaml", "estimator:\n  solver:\n    backend: ceres\n"), o, t);
   EXPECT_EQ(o.solver.backend, estimator::WindowSolverBackend::kCeres);
