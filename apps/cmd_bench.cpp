@@ -26,7 +26,7 @@ struct BenchArgs {
   std::string suite = "paper";
   double seconds = 0.0;  // 0: the suite's default
   double speed = 0.4;
-  int seeds = 3;
+  int seeds = 5;
   std::vector<std::uint64_t> seed_list;
   std::string modes = "vio,vio-leg,walk-vio";
   std::string config;

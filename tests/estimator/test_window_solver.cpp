@@ -79,7 +79,8 @@ struct TestWindow {
     testing::RandomStates rs(seed);
     std::vector<Se3> truth;
     for (int k = 0; k < kPoses; ++k) {
-      truth.emplace_back(rs.rotation(0.05), Eigen::Vector3d(0.3 * k, 0.05 * k, 0.0) + rs.vector(0.02));
+      truth.emplace_back(rs.rotation(0.05),
+                         Eigen::Vector3d(0.3 * k, 0.05 * k, 0.0) + rs.vector(0.02));
       Se3 start(truth.back().quaternion() * so3::expQuat(rs.vector(0.01 * perturbation)),
                 truth.back().translation() + rs.vector(0.03 * perturbation));
       if (k == 0) start = truth.back();
@@ -167,7 +168,8 @@ TEST(WindowSolver, TakesTheSameStepsAsCeresDogleg) {
   // the same state, with the same accepted steps.
   for (const int iterations : {1, 2, 3, 5}) {
     TestWindow own(7), reference(7);
-    const WindowSolverSummary s_own = own.solver.solve(options(WindowSolverBackend::kOwn, iterations));
+    const WindowSolverSummary s_own =
+        own.solver.solve(options(WindowSolverBackend::kOwn, iterations));
     const WindowSolverSummary s_ceres =
         reference.solver.solve(options(WindowSolverBackend::kCeres, iterations));
     ASSERT_TRUE(s_own.usable);
@@ -251,8 +253,9 @@ TEST(WindowSolver, RejectsMalformedProblems) {
   solver.addLandmarkBlock(a.data());
   solver.addLandmarkBlock(b.data());
   solver.addStateBlock(e.data(), 9);
-  EXPECT_THROW(solver.addResidual(std::make_unique<FailsAbove>(0.0, 1.0), nullptr, {unknown.data()}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      solver.addResidual(std::make_unique<FailsAbove>(0.0, 1.0), nullptr, {unknown.data()}),
+      std::invalid_argument);
   EXPECT_THROW(solver.addResidual(std::make_unique<FailsAbove>(0.0, 1.0), nullptr, {e.data()}),
                std::invalid_argument);
   EXPECT_THROW(solver.addResidual(std::make_unique<Difference>(), nullptr, {a.data(), b.data()}),

@@ -21,7 +21,8 @@ using RowMap = Eigen::Map<RowMatrix>;
 using ConstRowMap = Eigen::Map<const RowMatrix>;
 
 // Trust-region constants, Ceres' defaults for the dogleg (documented in its Solver::Options).
-constexpr double kMinRelativeDecrease = 1e-3;  // a step must realize this much of its model decrease
+constexpr double kMinRelativeDecrease =
+    1e-3;  // a step must realize this much of its model decrease
 constexpr double kParameterTolerance = 1e-8;
 constexpr double kGradientTolerance = 1e-10;
 constexpr double kMinMu = 1e-8;  // Levenberg regularization of the Gauss-Newton step, mu D^2
@@ -78,11 +79,16 @@ void addJtJFixed(const double* Ja, const double* Jb, double* dst, Eigen::Index s
 template <int M>
 bool addJtJSized(int da, int db, const double* Ja, const double* Jb, double* dst,
                  Eigen::Index stride) {
-  if (da == 6 && db == 6) addJtJFixed<M, 6, 6>(Ja, Jb, dst, stride);
-  else if (da == 6 && db == 9) addJtJFixed<M, 6, 9>(Ja, Jb, dst, stride);
-  else if (da == 9 && db == 6) addJtJFixed<M, 9, 6>(Ja, Jb, dst, stride);
-  else if (da == 9 && db == 9) addJtJFixed<M, 9, 9>(Ja, Jb, dst, stride);
-  else return false;
+  if (da == 6 && db == 6)
+    addJtJFixed<M, 6, 6>(Ja, Jb, dst, stride);
+  else if (da == 6 && db == 9)
+    addJtJFixed<M, 6, 9>(Ja, Jb, dst, stride);
+  else if (da == 9 && db == 6)
+    addJtJFixed<M, 9, 6>(Ja, Jb, dst, stride);
+  else if (da == 9 && db == 9)
+    addJtJFixed<M, 9, 9>(Ja, Jb, dst, stride);
+  else
+    return false;
   return true;
 }
 
@@ -91,11 +97,20 @@ void addJtJ(int m, int da, int db, const double* Ja, const double* Jb, double* d
             Eigen::Index stride) {
   bool done = false;
   switch (m) {
-    case 2: done = addJtJSized<2>(da, db, Ja, Jb, dst, stride); break;
-    case 3: done = addJtJSized<3>(da, db, Ja, Jb, dst, stride); break;
-    case 4: done = addJtJSized<4>(da, db, Ja, Jb, dst, stride); break;
-    case 15: done = addJtJSized<15>(da, db, Ja, Jb, dst, stride); break;
-    default: break;
+    case 2:
+      done = addJtJSized<2>(da, db, Ja, Jb, dst, stride);
+      break;
+    case 3:
+      done = addJtJSized<3>(da, db, Ja, Jb, dst, stride);
+      break;
+    case 4:
+      done = addJtJSized<4>(da, db, Ja, Jb, dst, stride);
+      break;
+    case 15:
+      done = addJtJSized<15>(da, db, Ja, Jb, dst, stride);
+      break;
+    default:
+      break;
   }
   if (done) return;
   Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> H(dst, da, db, Eigen::OuterStride<>(stride));
@@ -129,7 +144,8 @@ void toTangent(int m, int ambient, int tangent, const double* J_amb, const doubl
         Eigen::Map<const Eigen::Matrix<double, 4, 7, Eigen::RowMajor>>(J_amb) *
         Eigen::Map<const P76>(P);
   } else {
-    RowMap(out, m, tangent).noalias() = ConstRowMap(J_amb, m, ambient) * ConstRowMap(P, ambient, tangent);
+    RowMap(out, m, tangent).noalias() =
+        ConstRowMap(J_amb, m, ambient) * ConstRowMap(P, ambient, tangent);
   }
 }
 
@@ -196,7 +212,8 @@ WindowSolver::ResidualId WindowSolver::addResidual(std::unique_ptr<ceres::CostFu
                                   std::to_string(sizes[k]));
     }
     if (block.landmark) {
-      if (res.landmark >= 0) throw std::invalid_argument("WindowSolver: two landmarks in a residual");
+      if (res.landmark >= 0)
+        throw std::invalid_argument("WindowSolver: two landmarks in a residual");
       res.landmark = b;
     }
     res.blocks.push_back(b);
@@ -270,8 +287,7 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
     for (std::size_t b = 0; b < blocks_.size(); ++b) {
       const Block& block = blocks_[b];
       if (block.manifold == nullptr || block.constant) continue;
-      block.manifold->PlusJacobian(block.x,
-                                   plus_jacobians_.data() + plus_offset_[b]);
+      block.manifold->PlusJacobian(block.x, plus_jacobians_.data() + plus_offset_[b]);
     }
   }
   double* jac_ptrs[32];
@@ -307,7 +323,8 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
   }
   if (!std::isfinite(*cost)) return false;
   if (linearize) {
-    for (int l = 0; l < num_landmarks_; ++l) g_[num_state_ + l] = landmarks_[static_cast<std::size_t>(l)].g;
+    for (int l = 0; l < num_landmarks_; ++l)
+      g_[num_state_ + l] = landmarks_[static_cast<std::size_t>(l)].g;
     H_.triangularView<Eigen::StrictlyLower>() = H_.transpose();
     if (!H_.allFinite() || !g_.allFinite()) return false;
     // Both triangles were accumulated block by block; Jacobi scaling of every variable.
@@ -446,7 +463,8 @@ bool WindowSolver::solveGaussNewton(double mu, Eigen::VectorXd* y) {
   for (std::size_t l = 0; l < landmarks_.size(); ++l) {
     const Landmark& lm = landmarks_[l];
     double b_l = -g_[n + static_cast<int>(l)];
-    for (const Coupling& ca : lm.couplings) b_l -= ca.w.head(ca.dim).dot(y->segment(ca.offset, ca.dim));
+    for (const Coupling& ca : lm.couplings)
+      b_l -= ca.w.head(ca.dim).dot(y->segment(ca.offset, ca.dim));
     (*y)[n + static_cast<int>(l)] = b_l / c[l];
   }
   return y->allFinite();
@@ -459,7 +477,8 @@ double WindowSolver::quadraticForm(const Eigen::VectorXd& x) const {
     const Landmark& lm = landmarks_[l];
     const double xl = x[n + static_cast<int>(l)];
     double cross = 0.0;
-    for (const Coupling& ca : lm.couplings) cross += ca.w.head(ca.dim).dot(x.segment(ca.offset, ca.dim));
+    for (const Coupling& ca : lm.couplings)
+      cross += ca.w.head(ca.dim).dot(x.segment(ca.offset, ca.dim));
     q += lm.h * xl * xl + 2.0 * xl * cross;
   }
   return q;
@@ -617,7 +636,8 @@ WindowSolverSummary WindowSolver::solve(const WindowSolverOptions& options) {
     if ((g_.array() / scale_.array()).abs().maxCoeff() <= kGradientTolerance) break;
     if (!reuse) {
       const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < num_state_; ++i) D[i] = std::sqrt(std::clamp(H_(i, i), kMinDiagonal, kMaxDiagonal));
+      for (int i = 0; i < num_state_; ++i)
+        D[i] = std::sqrt(std::clamp(H_(i, i), kMinDiagonal, kMaxDiagonal));
       for (int l = 0; l < num_landmarks_; ++l) {
         D[num_state_ + l] = std::sqrt(
             std::clamp(landmarks_[static_cast<std::size_t>(l)].h, kMinDiagonal, kMaxDiagonal));

@@ -34,9 +34,9 @@ enum class WindowSolverBackend {
 
 struct WindowSolverOptions {
   WindowSolverBackend backend = WindowSolverBackend::kOwn;
-  int max_num_iterations = 5;               ///< steps tried, accepted or not (Ceres' meaning)
-  double max_solver_time_s = 0.04;          ///< no new step after this much wall time
-  double function_tolerance = 1e-4;         ///< |cost change| <= this x cost: converged
+  int max_num_iterations = 5;                ///< steps tried, accepted or not (Ceres' meaning)
+  double max_solver_time_s = 0.04;           ///< no new step after this much wall time
+  double function_tolerance = 1e-4;          ///< |cost change| <= this x cost: converged
   double initial_trust_region_radius = 1e4;  ///< in the Jacobi-scaled variables
 };
 
@@ -65,12 +65,11 @@ class WindowSolver {
   /// Box constraint on one coordinate of a Euclidean block; a problem with bounds is solved by
   /// Ceres whatever the backend option says.
   void setBounds(double* x, int index, double lower, double upper);
-  bool hasBlock(const double* x) const { return index_.count(x) != 0; }
 
   /// Blocks must have been added. Throws std::invalid_argument on an unknown block, a size that
   /// does not match the cost function or a second landmark in one residual.
-  ResidualId addResidual(std::unique_ptr<ceres::CostFunction> cost,
-                         const ceres::LossFunction* loss, const std::vector<double*>& blocks);
+  ResidualId addResidual(std::unique_ptr<ceres::CostFunction> cost, const ceres::LossFunction* loss,
+                         const std::vector<double*>& blocks);
   void removeResidual(ResidualId id);
   /// 1/2 rho(|r|^2) at the current values; false when the residual cannot be evaluated.
   bool residualCost(ResidualId id, double* cost) const;
@@ -123,7 +122,8 @@ class WindowSolver {
 
   int blockIndex(const double* x) const;
   WindowSolverSummary solveWithCeres(const WindowSolverOptions& options);
-  bool evaluateResidual(const Residual& res, double* cost, double* r, double* const* jacobians) const;
+  bool evaluateResidual(const Residual& res, double* cost, double* r,
+                        double* const* jacobians) const;
   /// Cost at the current values, and with `linearize` the normal equations H, g, landmarks_.
   bool evaluate(bool linearize, double* cost);
   void accumulate(const Residual& res, const double* r);
@@ -143,10 +143,10 @@ class WindowSolver {
   // Linearization, in the Jacobi-scaled variables after scaleSystem().
   int num_state_ = 0;
   int num_landmarks_ = 0;
-  Eigen::MatrixXd H_;             ///< state x state, full
-  Eigen::VectorXd g_;             ///< state then landmark gradient
+  Eigen::MatrixXd H_;  ///< state x state, full
+  Eigen::VectorXd g_;  ///< state then landmark gradient
   std::vector<Landmark> landmarks_;
-  Eigen::VectorXd scale_;         ///< Jacobi scaling 1 / (1 + |column|), state then landmarks
+  Eigen::VectorXd scale_;  ///< Jacobi scaling 1 / (1 + |column|), state then landmarks
   Eigen::MatrixXd reduced_;
   std::vector<double> saved_;
   // Evaluation scratch.
