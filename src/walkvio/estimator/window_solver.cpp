@@ -56,7 +56,7 @@ struct Corrector {
     alpha_sq_norm = alpha / s;
   }
   /// J (m x n, row-major) with r the uncorrected residual.
-  void correctJacobian(const Eigen::VectorXd& r, RowMap J) const {
+  void correctJacobian(const Eigen::Ref<const Eigen::VectorXd>& r, RowMap J) const {
     if (alpha_sq_norm == 0.0) {
       J *= sqrt_rho1;
       return;
@@ -95,23 +95,10 @@ bool addJtJSized(int da, int db, const double* Ja, const double* Jb, double* dst
 /// dst (da x db block of a column-major matrix with `stride`) += Ja^T Jb, J row-major m x d.
 void addJtJ(int m, int da, int db, const double* Ja, const double* Jb, double* dst,
             Eigen::Index stride) {
-  bool done = false;
-  switch (m) {
-    case 2:
-      done = addJtJSized<2>(da, db, Ja, Jb, dst, stride);
-      break;
-    case 3:
-      done = addJtJSized<3>(da, db, Ja, Jb, dst, stride);
-      break;
-    case 4:
-      done = addJtJSized<4>(da, db, Ja, Jb, dst, stride);
-      break;
-    case 15:
-      done = addJtJSized<15>(da, db, Ja, Jb, dst, stride);
-      break;
-    default:
-      break;
-  }
+  const bool done = (m == 2 && addJtJSized<2>(da, db, Ja, Jb, dst, stride)) ||
+                    (m == 3 && addJtJSized<3>(da, db, Ja, Jb, dst, stride)) ||
+                    (m == 4 && addJtJSized<4>(da, db, Ja, Jb, dst, stride)) ||
+                    (m == 15 && addJtJSized<15>(da, db, Ja, Jb, dst, stride));
   if (done) return;
   Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> H(dst, da, db, Eigen::OuterStride<>(stride));
   H.noalias() += ConstRowMap(Ja, m, da).transpose() * ConstRowMap(Jb, m, db);
@@ -203,6 +190,8 @@ WindowSolver::ResidualId WindowSolver::addResidual(std::unique_ptr<ceres::CostFu
   }
   Residual res;
   res.loss = loss;
+  res.first = block_data_.size();
+  block_data_.insert(block_data_.end(), blocks.begin(), blocks.end());
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const int b = blockIndex(blocks[k]);
     const Block& block = blocks_[static_cast<std::size_t>(b)];
@@ -226,20 +215,9 @@ WindowSolver::ResidualId WindowSolver::addResidual(std::unique_ptr<ceres::CostFu
 void WindowSolver::removeResidual(ResidualId id) { residuals_.at(id).active = false; }
 
 bool WindowSolver::evaluateResidual(const Residual& res, double* cost, double* r,
-                                    double* const* jacobians) const {
-  const double* params[32];
-  std::vector<const double*> many;
-  const double* const* p = params;
-  if (res.blocks.size() <= 32) {
-    for (std::size_t k = 0; k < res.blocks.size(); ++k) {
-      params[k] = blocks_[static_cast<std::size_t>(res.blocks[k])].x;
-    }
-  } else {
-    for (const int b : res.blocks) many.push_back(blocks_[static_cast<std::size_t>(b)].x);
-    p = many.data();
-  }
+                                    double** jacobians) const {
   const int m = res.cost->num_residuals();
-  if (!res.cost->Evaluate(p, r, const_cast<double**>(jacobians))) return false;
+  if (!res.cost->Evaluate(block_data_.data() + res.first, r, jacobians)) return false;
   double s = 0.0;
   for (int i = 0; i < m; ++i) s += r[i] * r[i];
   if (!std::isfinite(s)) return false;
@@ -290,31 +268,25 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
       block.manifold->PlusJacobian(block.x, plus_jacobians_.data() + plus_offset_[b]);
     }
   }
-  double* jac_ptrs[32];
-  std::vector<double*> many;
   for (const Residual& res : residuals_) {
     if (!res.active) continue;
     const int m = res.cost->num_residuals();
     residual_buffer_.resize(static_cast<std::size_t>(m));
-    double* const* jacobians = nullptr;
+    double** jacobians = nullptr;
     if (linearize) {
       std::size_t need = 0;
       for (const int b : res.blocks) {
         need += static_cast<std::size_t>(m * blocks_[static_cast<std::size_t>(b)].ambient);
       }
       if (jacobian_buffer_.size() < need) jacobian_buffer_.resize(need);
-      double** ptrs = jac_ptrs;
-      if (res.blocks.size() > 32) {
-        many.assign(res.blocks.size(), nullptr);
-        ptrs = many.data();
-      }
+      jacobian_ptrs_.resize(res.blocks.size());
       std::size_t at = 0;
       for (std::size_t k = 0; k < res.blocks.size(); ++k) {
         const Block& block = blocks_[static_cast<std::size_t>(res.blocks[k])];
-        ptrs[k] = block.constant ? nullptr : jacobian_buffer_.data() + at;
+        jacobian_ptrs_[k] = block.constant ? nullptr : jacobian_buffer_.data() + at;
         at += static_cast<std::size_t>(m * block.ambient);
       }
-      jacobians = ptrs;
+      jacobians = jacobian_ptrs_.data();
     }
     double c = 0.0;
     if (!evaluateResidual(res, &c, residual_buffer_.data(), jacobians)) return false;
@@ -327,7 +299,7 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
       g_[num_state_ + l] = landmarks_[static_cast<std::size_t>(l)].g;
     H_.triangularView<Eigen::StrictlyLower>() = H_.transpose();
     if (!H_.allFinite() || !g_.allFinite()) return false;
-    // Both triangles were accumulated block by block; Jacobi scaling of every variable.
+    // Jacobi scaling of every variable.
     scale_.resize(num_state_ + num_landmarks_);
     for (int i = 0; i < num_state_; ++i) scale_[i] = 1.0 / (1.0 + std::sqrt(H_(i, i)));
     for (int l = 0; l < num_landmarks_; ++l) {
@@ -348,21 +320,21 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
   return true;
 }
 
-void WindowSolver::accumulate(const Residual& res, const double* r_raw) {
+void WindowSolver::accumulate(const Residual& res, double* r_raw) {
   const int m = res.cost->num_residuals();
-  Eigen::Map<Eigen::VectorXd> r(const_cast<double*>(r_raw), m);
+  Eigen::Map<Eigen::VectorXd> r(r_raw, m);
   // Robust loss: correct the residual and the Jacobians (Gauss-Newton model of rho).
   std::size_t at = 0;
   if (res.loss != nullptr) {
-    const Eigen::VectorXd r0 = r;
     double rho[3];
-    const double s = r0.squaredNorm();
+    const double s = r.squaredNorm();
     res.loss->Evaluate(s, rho);
     const Corrector corrector(s, rho);
+    // r is corrected only after the Jacobians, which need the uncorrected one.
     for (const int b : res.blocks) {
       const Block& block = blocks_[static_cast<std::size_t>(b)];
       if (!block.constant) {
-        corrector.correctJacobian(r0, RowMap(jacobian_buffer_.data() + at, m, block.ambient));
+        corrector.correctJacobian(r, RowMap(jacobian_buffer_.data() + at, m, block.ambient));
       }
       at += static_cast<std::size_t>(m * block.ambient);
     }
@@ -538,12 +510,10 @@ WindowSolverSummary WindowSolver::solveWithCeres(const WindowSolverOptions& opti
     problem.SetParameterLowerBound(bound.x, bound.index, bound.lower);
     problem.SetParameterUpperBound(bound.x, bound.index, bound.upper);
   }
-  std::vector<double*> params;
   for (const Residual& res : residuals_) {
     if (!res.active) continue;
-    params.clear();
-    for (const int b : res.blocks) params.push_back(blocks_[static_cast<std::size_t>(b)].x);
-    problem.AddResidualBlock(res.cost.get(), const_cast<ceres::LossFunction*>(res.loss), params);
+    problem.AddResidualBlock(res.cost.get(), const_cast<ceres::LossFunction*>(res.loss),
+                             block_data_.data() + res.first, static_cast<int>(res.blocks.size()));
   }
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::DENSE_SCHUR;

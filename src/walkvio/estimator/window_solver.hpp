@@ -92,7 +92,8 @@ class WindowSolver {
     std::unique_ptr<ceres::CostFunction> cost;
     const ceres::LossFunction* loss = nullptr;
     std::vector<int> blocks;
-    int landmark = -1;  ///< block index of the landmark it touches, or -1
+    std::size_t first = 0;  ///< its parameter pointers start at block_data_[first]
+    int landmark = -1;      ///< block index of the landmark it touches, or -1
     bool active = true;
   };
   /// One landmark's coupling with a state block: the rows of J_state^T j_landmark.
@@ -122,11 +123,11 @@ class WindowSolver {
 
   int blockIndex(const double* x) const;
   WindowSolverSummary solveWithCeres(const WindowSolverOptions& options);
-  bool evaluateResidual(const Residual& res, double* cost, double* r,
-                        double* const* jacobians) const;
+  bool evaluateResidual(const Residual& res, double* cost, double* r, double** jacobians) const;
   /// Cost at the current values, and with `linearize` the normal equations H, g, landmarks_.
   bool evaluate(bool linearize, double* cost);
-  void accumulate(const Residual& res, const double* r);
+  /// Adds the residual (corrected in place for its loss) to H, g and its landmark.
+  void accumulate(const Residual& res, double* r);
   /// (H + mu D^2) y = -g in the scaled variables (Schur complement on the landmarks).
   bool solveGaussNewton(double mu, Eigen::VectorXd* y);
   /// x^T H x in the scaled variables.
@@ -138,6 +139,7 @@ class WindowSolver {
   std::vector<Block> blocks_;
   std::unordered_map<const double*, int> index_;
   std::vector<Residual> residuals_;
+  std::vector<double*> block_data_;  ///< every residual's parameter pointers, in order
   std::vector<Bound> bounds_;
 
   // Linearization, in the Jacobi-scaled variables after scaleSystem().
@@ -152,6 +154,7 @@ class WindowSolver {
   // Evaluation scratch.
   std::vector<double> residual_buffer_;
   std::vector<double> jacobian_buffer_;
+  std::vector<double*> jacobian_ptrs_;
   std::vector<double> tangent_buffer_;
   std::vector<Piece> pieces_;
   std::vector<double> plus_jacobians_;  ///< per state block with a manifold, ambient x tangent
