@@ -66,7 +66,8 @@ tracker:
   detect_frozen: true             # a left image equal to the previous one is refused (stuck camera)
   max_track_gap_s: 0.5            # no tracking across a longer gap between accepted frames
 legs:                             # leg factors (vio-leg, walk-vio, leg-inertial; the mode switches them on)
-  weight: 1.0                     # fixed factor on the leg residual in vio-leg: r* = weight r_L
+  weight: 5.0                     # fixed factor on the leg residual in vio-leg: r* = weight r_L (from chi2/dof at 1: docs/legs.md)
+  leg_inertial_weight: 1.0        # the same in leg-inertial (no cameras: legs against the IMU only)
   foot_sigma_m: 0.001             # foot point uncertainty per end (contact geometry) [m]
   slip_sigma_m_s: 0.01            # foot drift speed in contact, 1 sigma: adds (sigma dt)^2 [m/s]
   loss: cauchy                    # robust loss on the whitened leg residual: none, huber, cauchy

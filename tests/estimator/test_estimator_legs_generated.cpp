@@ -21,6 +21,8 @@ struct LegSetup {
   bool robust = true;  ///< robust loss and slip gate
   std::string motion = "small";
   double seconds = 20.0;
+  double weight = LegOptions{}.weight;
+  double leg_inertial_weight = LegOptions{}.leg_inertial_weight;
 };
 
 struct LegRun {
@@ -48,6 +50,8 @@ LegRun runGenerated(const LegSetup& s) {
   options.use_vision = s.images;
   options.legs.enabled = s.legs;
   options.legs.adaptive = s.adaptive;
+  options.legs.weight = s.weight;
+  options.legs.leg_inertial_weight = s.leg_inertial_weight;
   options.legs.encoder_noise_rad = config.robot.encoder_noise_rad;
   if (!s.robust) {
     options.legs.loss = RobustLoss::kNone;
@@ -114,6 +118,30 @@ TEST(LegInertialOnGeneratedWalk, DriftsLessThanThreePercentAndFarLessThanTheImuA
   const eval::EvalResult b = evaluate(runGenerated(imu_only));
   std::cout << "IMU alone: ATE rmse " << b.ate_trans_m.rmse << " m\n";
   EXPECT_GT(b.ate_trans_m.rmse, 5.0 * e.ate_trans_m.rmse);
+}
+
+// Without cameras the legs are weighed by leg_inertial_weight; vio-leg's `weight` does not act.
+TEST(LegInertialOnGeneratedWalk, UsesItsOwnFixedWeight) {
+  LegSetup base;
+  base.seconds = 8.0;
+  const LegRun reference = runGenerated(base);
+  ASSERT_GT(reference.estimate.size(), 100U);
+  LegSetup vio_leg_weight = base;
+  vio_leg_weight.weight = 3.0 * base.weight;
+  const LegRun same = runGenerated(vio_leg_weight);
+  ASSERT_EQ(same.estimate.size(), reference.estimate.size());
+  for (std::size_t k = 0; k < same.estimate.size(); ++k) {
+    EXPECT_EQ(same.estimate[k].T_world_body.translation(),
+              reference.estimate[k].T_world_body.translation());
+  }
+  LegSetup own_weight = base;
+  own_weight.leg_inertial_weight = 3.0 * base.leg_inertial_weight;
+  const LegRun moved = runGenerated(own_weight);
+  ASSERT_EQ(moved.estimate.size(), reference.estimate.size());
+  EXPECT_GT((moved.estimate.back().T_world_body.translation() -
+             reference.estimate.back().T_world_body.translation())
+                .norm(),
+            1e-6);
 }
 
 TEST(LegInertialOnGeneratedWalk, RobustLossAndGateAbsorbFootSlips) {

@@ -47,6 +47,7 @@ TEST(EstimatorConfig, ShippedFileHoldsTheDefaults) {
   // The legs section, its adaptive weight and the contact detector.
   const estimator::LegOptions ld;
   EXPECT_EQ(o.legs.weight, ld.weight);
+  EXPECT_EQ(o.legs.leg_inertial_weight, ld.leg_inertial_weight);
   EXPECT_EQ(o.legs.foot_sigma_m, ld.foot_sigma_m);
   EXPECT_EQ(o.legs.gate_chi2, ld.gate_chi2);
   EXPECT_EQ(o.legs.loss, ld.loss);
@@ -78,11 +79,13 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
   vision::TrackerOptions t;
   legs::ContactOptions c;
   loadEstimatorConfig(writeConfig("legs.yaml",
-                                  "legs:\n  weight: 2.5\n  loss: huber\n  gate: false\n"
+                                  "legs:\n  weight: 2.5\n  leg_inertial_weight: 1.5\n"
+                                  "  loss: huber\n  gate: false\n"
                                   "  adaptive:\n    gamma_form: principal\n    gamma_min: 2\n    gamma_max: 3\n"
                                   "  contact:\n    source: force\n    force_on_N: 30\n"),
                       o, t, &c);
   EXPECT_EQ(o.legs.weight, 2.5);
+  EXPECT_EQ(o.legs.leg_inertial_weight, 1.5);
   EXPECT_EQ(o.legs.loss, estimator::RobustLoss::kHuber);
   EXPECT_FALSE(o.legs.gate);
   EXPECT_EQ(o.legs.adaptive_weight.form, estimator::GammaForm::kPrincipal);
@@ -101,6 +104,10 @@ TEST(EstimatorConfig, ReadsTheLegSection) {
                     "legs.contact.source");
   expectConfigError(writeConfig("clamp.yaml", "legs:\n  adaptive:\n    gamma_min: 0\n"),
                     "legs.adaptive.gamma_min");
+  expectConfigError(writeConfig("weight0.yaml", "legs:\n  weight: 0\n"), "legs.weight");
+  expectConfigError(writeConfig("weight_nan.yaml", "legs:\n  weight: .nan\n"), "legs.weight");
+  expectConfigError(writeConfig("li_weight.yaml", "legs:\n  leg_inertial_weight: -1\n"),
+                    "legs.leg_inertial_weight");
   expectConfigError(writeConfig("legkey.yaml", "legs:\n  wieght: 2\n"), "legs.wieght");
 }
 

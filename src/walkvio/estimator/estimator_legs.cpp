@@ -54,8 +54,8 @@ bool Estimator::waitingForLegData(TimeNs t_img) const {
   if (!options_.legs.enabled || !kinematics_ || joints_.empty()) return false;
   // With smoothing, the fit wants samples up to t_img + h.
   const TimeNs t_needed = t_img + secondsToNs(options_.legs.joint_smoothing_s);
-  const bool behind = joints_.back().t_ns < t_needed ||
-                      (!contacts_.empty() && contacts_.back().t_ns < t_img);
+  const bool behind =
+      joints_.back().t_ns < t_needed || (!contacts_.empty() && contacts_.back().t_ns < t_img);
   return behind && imu_.back().t_ns < t_img + secondsToNs(options_.legs.wait_for_data_s);
 }
 
@@ -128,8 +128,11 @@ void Estimator::updateLegWeight() {
                                    window_.mean_pixel_motion.begin() + newest_ + 1);
     leg_weight_ = computeAdaptiveWeight(d, window_.T_body_cam_of(0).rotation(), o.adaptive_weight);
   }
+  // The mode decides the fixed weight: vio-leg (cameras, also in its vision-loss fall-back) or
+  // leg-inertial (no cameras at all).
+  const double fixed = options_.use_vision ? o.weight : o.leg_inertial_weight;
   leg_gamma_ =
-      o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(o.weight * Eigen::Matrix3d::Identity());
+      o.adaptive ? leg_weight_.gamma : Eigen::Matrix3d(fixed * Eigen::Matrix3d::Identity());
   leg_loss_ = makeRobustLoss(o.loss, o.loss_scale * weightGain(leg_gamma_));
 }
 
@@ -142,8 +145,8 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
   const Se3 T_i = window_.T_world_body(j - 1), T_j = window_.T_world_body(j);
   const double dt = nsToSeconds(window_.t_ns[static_cast<std::size_t>(j)] -
                                 window_.t_ns[static_cast<std::size_t>(j - 1)]);
-  const double extra = 2.0 * o.foot_sigma_m * o.foot_sigma_m +
-                       (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
+  const double extra =
+      2.0 * o.foot_sigma_m * o.foot_sigma_m + (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
   for (int l = 0; l < kNumLegs; ++l) {
     const auto k = static_cast<std::size_t>(l);
     if (!b.contact_since_previous[k]) continue;

@@ -65,7 +65,14 @@ enum class RobustLoss { kNone, kHuber, kCauchy };
 struct LegOptions {
   bool enabled = false;   ///< leg factors between consecutive window frames
   bool adaptive = false;  ///< weight by the walking-motion Gamma (walk-vio); else `weight`
-  double weight = 1.0;    ///< fixed factor on the leg residual (vio-leg): r* = weight r_L
+  /// Fixed factor on the leg residual with cameras (vio-leg): r* = weight L r_L. The noise model
+  /// L alone (weight 1) is consistent only with chi^2 / dof ~ 1; on the tuning sequences the leg
+  /// residuals at weight 1 give chi^2 / dof = 0.035 (its foot and slip allowances are for real
+  /// feet, which roll and creep), so weight = (chi^2 / dof)^(-1/2) = 5.2-5.4; 5 (docs/legs.md).
+  double weight = 5.0;
+  /// The fixed factor without cameras (leg-inertial mode): the legs are then weighed only
+  /// against the IMU, whose noise model is inflated separately (accel/gyro_noise_inflation).
+  double leg_inertial_weight = 1.0;
   AdaptiveWeightOptions adaptive_weight;
   double encoder_noise_rad = 0.001;  ///< joint angle noise, 1 sigma
   double foot_sigma_m = 0.001;       ///< foot point uncertainty per end (contact geometry) [m]

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <utility>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/opencv_yaml.hpp"
@@ -66,8 +67,15 @@ class Section {
 void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
               legs::ContactOptions* contact) {
   legs.read("weight", l.weight);
+  legs.read("leg_inertial_weight", l.leg_inertial_weight);
   legs.read("foot_sigma_m", l.foot_sigma_m);
   legs.read("slip_sigma_m_s", l.slip_sigma_m_s);
+  for (const auto& [key, value] : {std::pair{"legs.weight", l.weight},
+                                   std::pair{"legs.leg_inertial_weight", l.leg_inertial_weight}}) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw ConfigError(path, key, "must be > 0 and finite");
+    }
+  }
   std::string loss = l.loss == estimator::RobustLoss::kNone
                          ? "none"
                          : (l.loss == estimator::RobustLoss::kHuber ? "huber" : "cauchy");
