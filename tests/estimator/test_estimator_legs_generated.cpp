@@ -4,6 +4,8 @@
 // keep the error near the slip-free run, and without them it grows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
 #include "walkvio/io/motion_profile_yaml.hpp"
@@ -130,10 +132,13 @@ TEST(LegInertialOnGeneratedWalk, UsesItsOwnFixedWeight) {
   vio_leg_weight.weight = 3.0 * base.weight;
   const LegRun same = runGenerated(vio_leg_weight);
   ASSERT_EQ(same.estimate.size(), reference.estimate.size());
+  double max_difference_m = 0.0;
   for (std::size_t k = 0; k < same.estimate.size(); ++k) {
-    EXPECT_EQ(same.estimate[k].T_world_body.translation(),
-              reference.estimate[k].T_world_body.translation());
+    max_difference_m = std::max(max_difference_m, (same.estimate[k].T_world_body.translation() -
+                                                   reference.estimate[k].T_world_body.translation())
+                                                      .norm());
   }
+  EXPECT_EQ(max_difference_m, 0.0);
   LegSetup own_weight = base;
   own_weight.leg_inertial_weight = 3.0 * base.leg_inertial_weight;
   const LegRun moved = runGenerated(own_weight);
