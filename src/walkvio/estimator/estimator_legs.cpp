@@ -54,8 +54,8 @@ bool Estimator::waitingForLegData(TimeNs t_img) const {
   if (!options_.legs.enabled || !kinematics_ || joints_.empty()) return false;
   // With smoothing, the fit wants samples up to t_img + h.
   const TimeNs t_needed = t_img + secondsToNs(options_.legs.joint_smoothing_s);
-  const bool behind =
-      joints_.back().t_ns < t_needed || (!contacts_.empty() && contacts_.back().t_ns < t_img);
+  const bool behind = joints_.back().t_ns < t_needed ||
+                      (!contacts_.empty() && contacts_.back().t_ns < t_img);
   return behind && imu_.back().t_ns < t_img + secondsToNs(options_.legs.wait_for_data_s);
 }
 
@@ -145,8 +145,8 @@ std::vector<Estimator::LegTerm> Estimator::legFactors(int j) const {
   const Se3 T_i = window_.T_world_body(j - 1), T_j = window_.T_world_body(j);
   const double dt = nsToSeconds(window_.t_ns[static_cast<std::size_t>(j)] -
                                 window_.t_ns[static_cast<std::size_t>(j - 1)]);
-  const double extra =
-      2.0 * o.foot_sigma_m * o.foot_sigma_m + (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
+  const double extra = 2.0 * o.foot_sigma_m * o.foot_sigma_m +
+                       (o.slip_sigma_m_s * dt) * (o.slip_sigma_m_s * dt);
   for (int l = 0; l < kNumLegs; ++l) {
     const auto k = static_cast<std::size_t>(l);
     if (!b.contact_since_previous[k]) continue;

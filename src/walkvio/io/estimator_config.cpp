@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <set>
 #include <utility>
@@ -64,18 +65,24 @@ class Section {
   std::set<std::string> used_;
 };
 
+/// Each (key, value) must be a finite number > 0.
+void requireFinitePositive(const std::string& path,
+                           std::initializer_list<std::pair<const char*, double>> keyed) {
+  for (const auto& [key, value] : keyed) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      throw ConfigError(path, key, "must be a finite number > 0");
+    }
+  }
+}
+
 void loadLegs(Section legs, const std::string& path, estimator::LegOptions& l,
               legs::ContactOptions* contact) {
   legs.read("weight", l.weight);
   legs.read("leg_inertial_weight", l.leg_inertial_weight);
   legs.read("foot_sigma_m", l.foot_sigma_m);
   legs.read("slip_sigma_m_s", l.slip_sigma_m_s);
-  for (const auto& [key, value] : {std::pair{"legs.weight", l.weight},
-                                   std::pair{"legs.leg_inertial_weight", l.leg_inertial_weight}}) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      throw ConfigError(path, key, "must be > 0 and finite");
-    }
-  }
+  requireFinitePositive(path, {{"legs.weight", l.weight},
+                               {"legs.leg_inertial_weight", l.leg_inertial_weight}});
   std::string loss = l.loss == estimator::RobustLoss::kNone
                          ? "none"
                          : (l.loss == estimator::RobustLoss::kHuber ? "huber" : "cauchy");
@@ -218,12 +225,8 @@ void loadOurs(const std::string& path, estimator::EstimatorOptions& o, vision::T
   imu.read("gyro_random_walk", o.imu_noise.gyro_random_walk);
   imu.read("accel_noise_inflation", o.accel_noise_inflation);
   imu.read("gyro_noise_inflation", o.gyro_noise_inflation);
-  for (const auto& [name, value] : {std::pair{"imu.accel_noise_inflation", o.accel_noise_inflation},
-                                   std::pair{"imu.gyro_noise_inflation", o.gyro_noise_inflation}}) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      throw ConfigError(path, name, "must be a finite number > 0");
-    }
-  }
+  requireFinitePositive(path, {{"imu.accel_noise_inflation", o.accel_noise_inflation},
+                               {"imu.gyro_noise_inflation", o.gyro_noise_inflation}});
   imu.read("max_sample_gap_s", o.imu_noise.max_sample_gap_s);
   imu.read("gap_accel_sigma", o.imu_noise.gap_accel_sigma);
   imu.read("gap_gyro_sigma", o.imu_noise.gap_gyro_sigma);
