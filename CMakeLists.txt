@@ -30,7 +30,7 @@ endif()
 
 # Library modules, in dependency order (design section 3). A module folder that
 # does not exist yet is skipped so the build order of the issues can be followed.
-set(WALKVIO_MODULES core imu vision legs sim eval estimator io ros)
+set(WALKVIO_MODULES core imu vision legs sim eval estimator io bench ros)
 foreach(module ${WALKVIO_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)
     add_subdirectory(src/walkvio/${module})

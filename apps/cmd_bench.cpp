@@ -1,25 +1,24 @@
-// walkvio bench: the paper's Table I and more (issue 8, design section 9). Generates the suite's
-// sequences with fixed seeds, runs each mode on each, evaluates, and writes table.md,
-// results.json, timing.md and figures/ into --out. The work is bench_runner, the files
-// bench_report.
+// walkvio bench: the paper's Table I and more. Generates the suite's sequences with fixed seeds,
+// runs each mode on each, evaluates, and writes table.md, results.json, timing.md and figures/
+// into --out. The work is walkvio::bench; this file maps the flags to a BenchConfig and lends it
+// the simulator (sim_sequence), the run statistics (run_stats) and the figure script.
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include "bench_report.hpp"
-#include "bench_runner.hpp"
 #include "command.hpp"
+#include "plot_script.hpp"
+#include "run_stats.hpp"
+#include "sim_sequence.hpp"
+#include "walkvio/bench/benchmark.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/core/stopwatch.hpp"
 #include "walkvio/io/run_dataset.hpp"
 
 namespace walkvio::apps {
 namespace {
-namespace fs = std::filesystem;
+using bench::BenchConfig;
 
 struct BenchArgs {
   std::string out;
@@ -52,14 +51,8 @@ std::vector<std::string> parseModes(const std::string& text) {
 BenchConfig makeConfig(const BenchArgs& a) {
   BenchConfig c;
   c.suite = a.suite;
-  if (a.suite == "paper") {
-    for (const char* path : {"square", "circle", "figure8"}) {
-      for (const char* motion : {"small", "large"}) c.sequences.emplace_back(path, motion);
-    }
-  } else {
-    c.sequences = {{"circle", "small"}, {"circle", "large"}};
-  }
-  c.seconds = a.seconds > 0.0 ? a.seconds : (a.suite == "paper" ? 30.0 : 20.0);
+  c.sequences = bench::suiteSequences(a.suite);
+  c.seconds = a.seconds > 0.0 ? a.seconds : bench::suiteDefaultSeconds(a.suite);
   c.speed_m_s = a.speed;
   if (!a.seed_list.empty()) {
     c.seeds = a.seed_list;
@@ -75,56 +68,45 @@ BenchConfig makeConfig(const BenchArgs& a) {
   c.modes = parseModes(a.modes);
   c.jobs = a.jobs;
   c.estimator_config = a.config;
+  c.robot = SimOptions{}.robot;
+  c.data_dir = dataDir().string();
   return c;
 }
 
-void writeFile(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  if (!out) throw Error(file.string() + ": cannot open for writing");
-  out << text;
-  log::info("wrote {}", file.string());
+bench::BenchHooks benchHooks() {
+  bench::BenchHooks hooks;
+  hooks.generate = [](const bench::BenchSequence& s, const BenchConfig& config,
+                      const std::string& dir) {
+    SimOptions o;
+    o.path = s.path;
+    o.motion = s.motion;
+    o.out = dir;
+    o.seconds = config.seconds;
+    o.speed = config.speed_m_s;
+    o.seed = s.seed;
+    o.robot = config.robot;
+    o.force = true;
+    simulateSequence(o, {});
+  };
+  hooks.run_stats = [](const io::RunRequest& request, const io::RunOutput& output) {
+    return runStatsJson(request, output);
+  };
+  return hooks;
 }
 
 int runBenchCommand(const BenchArgs& args) {
-  const Stopwatch stopwatch;
   const BenchConfig config = makeConfig(args);
-  const fs::path out(args.out);
-  fs::create_directories(out);
-  log::info("bench: suite {} ({} sequences x {} seeds, {} s each), modes {}, {} job(s) -> {}",
-            config.suite, config.sequences.size(), config.seeds.size(), config.seconds, args.modes,
-            config.jobs, out.string());
-
-  const BenchOutcome outcome = runBench(config, out.string(), args.force);
-  bool plots_ok = true;
-  std::vector<BenchFigure> figures;
-  try {
-    figures = writeBenchPlots(out.string(), config, outcome.runs, outcome.ground_truth);
-  } catch (const Error& e) {
-    log::error("bench: figures: {}", e.what());
-    figures.push_back({"", "figures", std::string("failed: ") + e.what()});
-    plots_ok = false;
+  const bench::BenchSummary summary = bench::runBenchmark(
+      config, args.out, args.force, benchHooks(), [](const bench::FigureData& data) {
+        return runPlotScript("plot_bench.py", {data.data_json, data.dir});
+      });
+  std::cout << summary.table << std::flush;
+  log::info("bench: {} of {} runs succeeded in {:.0f} s", summary.runs - summary.failed,
+            summary.runs, summary.wall_s);
+  if (summary.failed > 0) {
+    log::error("bench: {} run(s) failed (see table.md, 'Failed runs')", summary.failed);
   }
-  const std::vector<BenchRow> rows = aggregateRows(config, outcome.runs);
-  const std::vector<ModeTiming> timing = computeTiming(config, outcome.runs);
-  const double total_s = stopwatch.elapsedS();
-
-  const std::string table = formatBenchTable(config, rows, outcome.runs, figures);
-  writeFile(out / "table.md", table);
-  writeFile(out / "timing.md", formatTimingTable(config, timing, total_s, outcome.generation_s));
-  nlohmann::json results = benchResultsJson(config, outcome.runs, rows, timing, figures);
-  results["wall_time_s"] = total_s;
-  results["generation"] = {{"generated", outcome.generated},
-                           {"reused", outcome.reused},
-                           {"wall_time_s", outcome.generation_s}};
-  writeFile(out / "results.json", results.dump(1) + "\n");
-  std::cout << table << std::flush;
-
-  const auto failed = std::count_if(outcome.runs.begin(), outcome.runs.end(),
-                                    [](const BenchRun& r) { return !r.ok; });
-  log::info("bench: {} of {} runs succeeded in {:.0f} s", outcome.runs.size() - failed,
-            outcome.runs.size(), total_s);
-  if (failed > 0) log::error("bench: {} run(s) failed (see table.md, 'Failed runs')", failed);
-  return failed == 0 && plots_ok ? 0 : 1;
+  return summary.failed == 0 && summary.figures_ok ? 0 : 1;
 }
 
 }  // namespace

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "command.hpp"
+#include "plot_script.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/eval/plots.hpp"
 #include "walkvio/eval/report.hpp"
 #include "walkvio/io/trajectory_io.hpp"
 
@@ -29,6 +29,26 @@ struct EvalArgs {
   std::string json;
   std::string plots;
 };
+
+/// DIR/plot_data.json, drawn by tools/plots/plot_eval.py into DIR/trajectories_top.png and
+/// DIR/relative_errors.png (a warning with the command to run when the script cannot run).
+void writePlots(const std::string& dir, const std::string& title,
+                const std::vector<eval::LabeledResult>& results) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(dir + ": cannot create plot folder: " + ec.message());
+  const std::string data_path = (fs::path(dir) / "plot_data.json").string();
+  {
+    std::ofstream out(data_path);
+    if (!out) throw Error(data_path + ": cannot write");
+    out << eval::formatPlotData(title, results);
+  }
+  if (!runPlotScript("plot_eval.py", {data_path, dir}).empty()) return;
+  for (const char* png : {"trajectories_top.png", "relative_errors.png"}) {
+    log::info("wrote {}", (fs::path(dir) / png).string());
+  }
+}
 
 int runEval(const EvalArgs& args) {
   const auto type = eval::parseAlignmentType(args.align);
@@ -74,9 +94,7 @@ int runEval(const EvalArgs& args) {
     if (!gt_arg.has_filename()) gt_arg = gt_arg.parent_path();
     const std::string title =
         fs::is_directory(gt_arg) ? gt_arg.filename().string() : gt_arg.stem().string();
-    for (const std::string& png : eval::writePlots(args.plots, title, results)) {
-      log::info("wrote {}", png);
-    }
+    writePlots(args.plots, title, results);
   }
   return 0;
 }

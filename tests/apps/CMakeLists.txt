@@ -18,7 +18,3 @@ set_tests_properties(cli_faults PROPERTIES TIMEOUT 600 COST 160)
 add_test(NAME cli_recovery
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_recovery.sh $<TARGET_FILE:walkvio>)
 set_tests_properties(cli_recovery PROPERTIES TIMEOUT 600 COST 150)
-walkvio_add_test(test_bench_aggregate
-  SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
-  DEPS walkvio::eval walkvio::estimator walkvio::io)
-target_include_directories(test_bench_aggregate PRIVATE ${PROJECT_SOURCE_DIR}/apps)

@@ -3,7 +3,8 @@
 #  1. a normal run exits 0 and writes table.md, results.json (parses; every run ok with a finite
 #     ATE), timing.md and the figures, with one progress line per run on stderr;
 #  2. a second run into the same folder reuses the generated data, and with a broken estimator
-#     config every run fails: exit code 1, yet the reports are written and name the failure;
+#     config every run fails: exit code 1, yet the reports are written and name the failure; its
+#     interpreter does not exist, so the figures are noted as not drawn, with the command to run;
 #  3. an unknown mode is refused before anything runs.
 set -u
 bin="$1"
@@ -61,8 +62,8 @@ sys.exit(0 if ok else 1)
 EOF
 
 echo "no_such_key: 1" >"$tmp/bad.yaml"
-"$bin" bench --out "$out" --suite quick --seconds 8 --seeds 1 --modes vio --config "$tmp/bad.yaml" \
-  >"$tmp/stdout2" 2>"$tmp/stderr2"
+WALKVIO_PYTHON="$tmp/no_python" "$bin" bench --out "$out" --suite quick --seconds 8 --seeds 1 \
+  --modes vio --config "$tmp/bad.yaml" >"$tmp/stdout2" 2>"$tmp/stderr2"
 code=$?
 [ "$code" -eq 1 ] || bad "bench with a bad config exited $code, expected 1"
 [ "$(grep -c 'reusing data/circle_' "$tmp/stderr2")" -eq 2 ] || bad "data not reused"
@@ -70,6 +71,9 @@ grep -q 'circle_small_s1 vio: run: .*no_such_key' "$out/table.md" || bad "table.
 grep -q '| circle, small motion | failed | failed |' "$out/table.md" || bad "failed cells"
 "$py" -c 'import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if all(not x["ok"] and x["error"] for x in r["runs"]) else 1)' \
   "$out/results.json" || bad "results.json does not record the failures"
+grep -q "to draw the figures run: .*tools/plots/plot_bench.py" "$tmp/stderr2" ||
+  bad "no plot command printed without an interpreter"
+grep -q 'not written (not drawn: .*plot_bench.py' "$out/table.md" || bad "table.md: figures not noted"
 
 "$bin" bench --out "$tmp/none" --suite quick --modes vio,bogus >"$tmp/stdout3" 2>&1
 code=$?

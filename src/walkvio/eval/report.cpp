@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "walkvio/core/errors.hpp"
+
 namespace walkvio::eval {
 
 namespace {
@@ -117,6 +119,33 @@ std::string formatJson(const std::string& gt_file, const EvalOptions& options,
   }
   doc["estimates"] = estimates;
   return doc.dump(2) + "\n";
+}
+
+std::string formatPlotData(const std::string& title, const std::vector<LabeledResult>& results) {
+  if (results.empty()) throw Error("formatPlotData: no results to plot");
+  nlohmann::json data;
+  data["title"] = title;
+  nlohmann::json gt_x = nlohmann::json::array(), gt_y = nlohmann::json::array();
+  for (const auto& p : results.front().result.p_gt_matched) {
+    gt_x.push_back(p.x());
+    gt_y.push_back(p.y());
+  }
+  data["ground_truth"] = {{"x", gt_x}, {"y", gt_y}};
+  nlohmann::json estimates = nlohmann::json::array();
+  for (const auto& r : results) {
+    nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+    for (const auto& p : r.result.absolute.p_est_aligned) {
+      x.push_back(p.x());
+      y.push_back(p.y());
+    }
+    nlohmann::json rel = nlohmann::json::array();
+    for (const auto& s : r.result.relative) {
+      rel.push_back({{"distance_m", s.errors.distance_m}, {"trans_m", s.errors.trans_m}});
+    }
+    estimates.push_back({{"label", r.label}, {"x", x}, {"y", y}, {"relative", rel}});
+  }
+  data["estimates"] = estimates;
+  return data.dump();
 }
 
 }  // namespace walkvio::eval

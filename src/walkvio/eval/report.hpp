@@ -29,4 +29,10 @@ std::string formatTable(const std::string& gt_file, const EvalOptions& options,
 std::string formatJson(const std::string& gt_file, const EvalOptions& options,
                        const std::vector<LabeledResult>& results);
 
+/// The data behind the figures of `walkvio eval --plots` (plot_data.json, the input of
+/// tools/plots/plot_eval.py): the title, the matched ground-truth positions of the first result
+/// and, per result, its aligned positions (x, y) and its relative errors per sub-trajectory length.
+/// Throws walkvio::Error when results is empty.
+std::string formatPlotData(const std::string& title, const std::vector<LabeledResult>& results);
+
 }  // namespace walkvio::eval

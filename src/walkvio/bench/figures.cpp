@@ -1,17 +1,16 @@
-// The figures of `walkvio bench`: the data goes to figures/plot_data.json, the embedded
-// bench_plots.py (matplotlib) draws it. Interpreter: $WALKVIO_PYTHON, else /usr/bin/python3,
-// else python3 on PATH (as `walkvio eval --plots`).
+// The figure data of `walkvio bench` (figures/plot_data.json, the input of
+// tools/plots/plot_bench.py) and the list of figures the script draws from it.
+#include "walkvio/bench/figures.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
-#include "bench_plots_script.hpp"  // generated from bench_plots.py: kBenchPlotsScript
-#include "bench_report.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/time.hpp"
-#include "walkvio/eval/python_script.hpp"
 
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 namespace fs = std::filesystem;
 
@@ -102,9 +101,8 @@ nlohmann::json gammaData(const BenchConfig& config, const std::vector<BenchRun>&
 
 }  // namespace
 
-std::vector<BenchFigure> writeBenchPlots(const std::string& bench_dir, const BenchConfig& config,
-                                         const std::vector<BenchRun>& runs,
-                                         const GroundTruthById& ground_truth) {
+FigureData writeFigureData(const std::string& bench_dir, const BenchConfig& config,
+                           const std::vector<BenchRun>& runs, const GroundTruthById& ground_truth) {
   const fs::path dir = fs::path(bench_dir) / "figures";
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -141,13 +139,28 @@ std::vector<BenchFigure> writeBenchPlots(const std::string& bench_dir, const Ben
     if (!out) throw Error(data_path + ": cannot write");
     out << data.dump();
   }
-  walkvio::eval::runPythonScript(kBenchPlotsScript, {data_path, dir.string()});
+  return {dir.string(), data_path, figures};
+}
+
+void checkFiguresWritten(const std::string& bench_dir, const std::vector<BenchFigure>& figures) {
   for (const BenchFigure& f : figures) {
     if (!f.file.empty() && !fs::exists(fs::path(bench_dir) / f.file)) {
       throw Error(f.file + ": not written by the plotting script");
     }
   }
-  return figures;
 }
 
-}  // namespace walkvio::apps
+std::vector<BenchFigure> skippedFigures(const std::vector<BenchFigure>& figures,
+                                        const std::string& reason) {
+  std::vector<BenchFigure> skipped;
+  for (const BenchFigure& f : figures) {
+    if (f.file.empty()) {
+      skipped.push_back(f);
+    } else {
+      skipped.push_back({"", f.what, "not drawn: " + reason});
+    }
+  }
+  return skipped;
+}
+
+}  // namespace walkvio::bench

@@ -1,11 +1,11 @@
-// The bench's aggregation (apps/bench_aggregate.cpp) on the paper's own Table I: fed the RMSEs of
+// The bench's aggregation (walkvio/bench/aggregate.cpp) on the paper's own Table I: fed the RMSEs of
 // VINS-Fusion, VINS-Fusion + leg and WALK-VIO, it must give the paper's reductions (34.5 % vs
 // VINS-Fusion, 27.0 % vs the fixed leg weight, 22.6 % small motion, 42.7 % large motion).
 #include <gtest/gtest.h>
 
-#include "bench_report.hpp"
+#include "walkvio/bench/aggregate.hpp"
 
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 
 BenchRun run(const std::string& path, const std::string& motion, std::uint64_t seed,
@@ -70,4 +70,4 @@ TEST(BenchAggregate, SpreadOverSeeds) {
 }
 
 }  // namespace
-}  // namespace walkvio::apps
+}  // namespace walkvio::bench

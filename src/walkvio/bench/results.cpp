@@ -1,11 +1,12 @@
 // results.json of `walkvio bench`: every run (with its evaluation in `walkvio eval --json`'s
 // format), the aggregates of table.md and the timings of timing.md.
+#include "walkvio/bench/results.hpp"
+
 #include <cmath>
 
-#include "bench_report.hpp"
 #include "walkvio/eval/report.hpp"
 
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 
 /// NaN and infinities become null.
@@ -127,4 +128,4 @@ nlohmann::json benchResultsJson(const BenchConfig& config, const std::vector<Ben
           {"figures", figure_list}};
 }
 
-}  // namespace walkvio::apps
+}  // namespace walkvio::bench

@@ -1,4 +1,4 @@
-#include "bench_runner.hpp"
+#include "walkvio/bench/runner.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,16 +9,13 @@
 #include <mutex>
 #include <thread>
 
-#include "command.hpp"
-#include "run_stats.hpp"
-#include "sim_sequence.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/stopwatch.hpp"
 #include "walkvio/eval/report.hpp"
 #include "walkvio/io/run_dataset.hpp"
 #include "walkvio/io/trajectory_io.hpp"
 
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 namespace fs = std::filesystem;
 
@@ -35,13 +32,13 @@ nlohmann::json sequenceSettings(const BenchConfig& config, const BenchSequence& 
           {"seed", s.seed},
           {"seconds", config.seconds},
           {"speed_m_s", config.speed_m_s},
-          {"robot", SimOptions{}.robot}};
+          {"robot", config.robot}};
 }
 
 class Runner {
  public:
-  Runner(const BenchConfig& config, const fs::path& out, bool force)
-      : config_(config), out_(out), force_(force) {
+  Runner(const BenchConfig& config, const fs::path& out, bool force, const BenchHooks& hooks)
+      : config_(config), out_(out), force_(force), hooks_(hooks) {
     for (const auto& [path, motion] : config.sequences) {
       for (const std::uint64_t seed : config.seeds) units_.push_back({path, motion, seed});
     }
@@ -87,15 +84,7 @@ class Runner {
       }
     }
     fs::remove(marker);
-    SimOptions o;
-    o.path = s.path;
-    o.motion = s.motion;
-    o.out = dir.string();
-    o.seconds = config_.seconds;
-    o.speed = config_.speed_m_s;
-    o.seed = s.seed;
-    o.force = true;
-    simulateSequence(o, {});
+    hooks_.generate(s, config_, dir.string());
     writeText(marker, wanted.dump(1) + "\n");
     const double wall_s = stopwatch.elapsedS();
     progress(counter + ": generated in " + std::to_string(static_cast<int>(wall_s + 0.5)) + " s");
@@ -149,10 +138,10 @@ class Runner {
       request.dataset = data_dir.string();
       request.mode = io::runModeFromString(run.mode);
       request.config = config_.estimator_config;
-      request.data_dir = dataDir().string();
+      request.data_dir = config_.data_dir;
       io::RunOutput output = io::runDataset(request);
       io::writeTumTrajectory((out_ / run.trajectory).string(), output.trajectory);
-      writeText(out_ / run.stats_json, runStatsJson(request, output).dump() + "\n");
+      writeText(out_ / run.stats_json, hooks_.run_stats(request, output).dump() + "\n");
       run.wall_s = output.wall_s;
       run.data_s = output.data_s;
       run.resets = output.resets;
@@ -185,6 +174,7 @@ class Runner {
   const BenchConfig& config_;
   const fs::path out_;
   const bool force_;
+  const BenchHooks& hooks_;
   std::vector<BenchSequence> units_;
   BenchOutcome outcome_;
   std::atomic<std::size_t> next_unit_{0};
@@ -195,9 +185,10 @@ class Runner {
 
 }  // namespace
 
-BenchOutcome runBench(const BenchConfig& config, const std::string& out_dir, bool force) {
-  Runner runner(config, out_dir, force);
+BenchOutcome runBench(const BenchConfig& config, const std::string& out_dir, bool force,
+                      const BenchHooks& hooks) {
+  Runner runner(config, out_dir, force, hooks);
   return runner.run();
 }
 
-}  // namespace walkvio::apps
+}  // namespace walkvio::bench

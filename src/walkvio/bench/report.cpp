@@ -1,11 +1,11 @@
 // table.md and timing.md of `walkvio bench` (Markdown).
-#include "bench_report.hpp"
+#include "walkvio/bench/report.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 
 /// Fixed-point text; a value that rounds to zero prints without a minus sign.
@@ -198,4 +198,4 @@ std::string formatTimingTable(const BenchConfig& config, const std::vector<ModeT
   return out.str();
 }
 
-}  // namespace walkvio::apps
+}  // namespace walkvio::bench

@@ -1,20 +1,27 @@
-"""Plots for `walkvio eval --plots` and `walkvio bench` (matplotlib, Agg backend).
+#!/usr/bin/env python3
+"""Figures of `walkvio eval --plots DIR` (matplotlib, Agg backend).
 
-Usage: python3 - DATA.json OUT_DIR   (the script text arrives on stdin)
-DATA.json: {"ground_truth": {"x": [...], "y": [...]},
-            "estimates": [{"label": str, "x": [...], "y": [...],
-                           "relative": [{"distance_m": d, "trans_m": [...]}]}],
-            "title": str}
+Usage: python3 tools/plots/plot_eval.py DIR/plot_data.json OUT_DIR
+PLOT_DATA.json (written by `walkvio eval --plots DIR`):
+  {"ground_truth": {"x": [...], "y": [...]},
+   "estimates": [{"label": str, "x": [...], "y": [...],
+                  "relative": [{"distance_m": d, "trans_m": [...]}]}],
+   "title": str}
 Writes OUT_DIR/trajectories_top.png and OUT_DIR/relative_errors.png.
 """
+import argparse
 import json
 import os
-import sys
 
-import matplotlib
+plt = None  # matplotlib.pyplot, imported by main() so that --help needs no matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+
+def load_pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as pyplot
+    return pyplot
+
 
 COLORS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2",
           "#7f7f7f", "#bcbd22", "#17becf"]
@@ -77,11 +84,21 @@ def relative_boxplots(data, out_dir):
 
 
 def main():
-    with open(sys.argv[1]) as f:
+    parser = argparse.ArgumentParser(
+        description="Draw the figures of `walkvio eval --plots DIR`: trajectories_top.png (top "
+                    "view of the aligned estimates against ground truth) and relative_errors.png "
+                    "(relative translation error per sub-trajectory length).")
+    parser.add_argument("plot_data", help="plot_data.json written by `walkvio eval --plots DIR`")
+    parser.add_argument("out_dir", help="folder the PNGs are written into (created if missing)")
+    args = parser.parse_args()
+    global plt
+    plt = load_pyplot()
+    with open(args.plot_data) as f:
         data = json.load(f)
-    out_dir = sys.argv[2]
-    print(top_view(data, out_dir))
-    print(relative_boxplots(data, out_dir))
+    os.makedirs(args.out_dir, exist_ok=True)
+    print(top_view(data, args.out_dir))
+    print(relative_boxplots(data, args.out_dir))
 
 
-main()
+if __name__ == "__main__":
+    main()

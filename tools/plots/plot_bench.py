@@ -1,7 +1,8 @@
+#!/usr/bin/env python3
 """Figures of `walkvio bench` (matplotlib, Agg backend).
 
-Usage: python3 - PLOT_DATA.json OUT_DIR   (the script text arrives on stdin)
-PLOT_DATA.json (written by apps/bench_plots.cpp):
+Usage: python3 tools/plots/plot_bench.py BENCH/figures/plot_data.json BENCH/figures
+PLOT_DATA.json (written by `walkvio bench --out BENCH`, src/walkvio/bench/figures.cpp):
   {"modes": [str],
    "sequences": [{"name": str, "seed": int, "gt": {"x": [], "y": []},
                   "top": [{"mode": str, "x": [], "y": [], "rmse_m": float}],
@@ -10,15 +11,20 @@ PLOT_DATA.json (written by apps/bench_plots.cpp):
 Writes OUT_DIR/top_<name>.png, relerr_<name>.png per sequence, top_all.png and, when "gamma" is
 not empty, gamma_eigenvalues.png; prints each path.
 """
+import argparse
 import json
 import math
 import os
-import sys
 
-import matplotlib
+plt = None  # matplotlib.pyplot, imported by main() so that --help needs no matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+
+def load_pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as pyplot
+    return pyplot
+
 
 MODE_COLORS = {"vio": "#1f77b4", "vio-leg": "#ff7f0e", "walk-vio": "#d62728",
                "leg-inertial": "#2ca02c"}
@@ -134,12 +140,22 @@ def gamma_eigenvalues(data, out_dir):
 
 
 def main():
-    with open(sys.argv[1]) as f:
+    parser = argparse.ArgumentParser(
+        description="Draw the figures of `walkvio bench --out BENCH`: top_<sequence>.png, "
+                    "relerr_<sequence>.png, top_all.png and gamma_eigenvalues.png.")
+    parser.add_argument("plot_data", help="BENCH/figures/plot_data.json written by walkvio bench")
+    parser.add_argument("out_dir", help="folder the PNGs are written into (BENCH/figures for "
+                                        "table.md's links; created if missing)")
+    args = parser.parse_args()
+    global plt
+    plt = load_pyplot()
+    with open(args.plot_data) as f:
         data = json.load(f)
-    out_dir = sys.argv[2]
-    top_views(data, out_dir)
-    relative_boxplots(data, out_dir)
-    gamma_eigenvalues(data, out_dir)
+    os.makedirs(args.out_dir, exist_ok=True)
+    top_views(data, args.out_dir)
+    relative_boxplots(data, args.out_dir)
+    gamma_eigenvalues(data, args.out_dir)
 
 
-main()
+if __name__ == "__main__":
+    main()

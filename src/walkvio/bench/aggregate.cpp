@@ -1,13 +1,13 @@
 // Aggregation of benchmark runs over seeds (table rows) and of their per-frame timings.
+#include "walkvio/bench/aggregate.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numeric>
 #include <optional>
 
-#include "bench_report.hpp"
-
-namespace walkvio::apps {
+namespace walkvio::bench {
 namespace {
 
 const BenchRun* findRun(const std::vector<BenchRun>& runs, const std::string& name,
@@ -221,4 +221,4 @@ std::vector<ModeTiming> computeTiming(const BenchConfig& config,
   return out;
 }
 
-}  // namespace walkvio::apps
+}  // namespace walkvio::bench

@@ -1,0 +1,77 @@
+#include "walkvio/bench/benchmark.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "walkvio/bench/aggregate.hpp"
+#include "walkvio/bench/report.hpp"
+#include "walkvio/bench/results.hpp"
+#include "walkvio/core/errors.hpp"
+#include "walkvio/core/log.hpp"
+#include "walkvio/core/stopwatch.hpp"
+
+namespace walkvio::bench {
+namespace {
+namespace fs = std::filesystem;
+
+void writeFile(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  if (!out) throw Error(file.string() + ": cannot open for writing");
+  out << text;
+  log::info("wrote {}", file.string());
+}
+
+}  // namespace
+
+BenchSummary runBenchmark(const BenchConfig& config, const std::string& out_dir, bool force,
+                          const BenchHooks& hooks, const DrawFigures& draw) {
+  const Stopwatch stopwatch;
+  const fs::path out(out_dir);
+  fs::create_directories(out);
+  std::string modes;
+  for (const std::string& m : config.modes) modes += (modes.empty() ? "" : ",") + m;
+  log::info("bench: suite {} ({} sequences x {} seeds, {} s each), modes {}, {} job(s) -> {}",
+            config.suite, config.sequences.size(), config.seeds.size(), config.seconds, modes,
+            config.jobs, out.string());
+
+  const BenchOutcome outcome = runBench(config, out.string(), force, hooks);
+  BenchSummary summary;
+  std::vector<BenchFigure> figures;
+  try {
+    const FigureData data = writeFigureData(out.string(), config, outcome.runs,
+                                            outcome.ground_truth);
+    const std::string not_drawn = draw(data);
+    if (not_drawn.empty()) {
+      checkFiguresWritten(out.string(), data.figures);
+      figures = data.figures;
+    } else {
+      figures = skippedFigures(data.figures, not_drawn);
+    }
+  } catch (const Error& e) {
+    log::error("bench: figures: {}", e.what());
+    figures.push_back({"", "figures", std::string("failed: ") + e.what()});
+    summary.figures_ok = false;
+  }
+  const std::vector<BenchRow> rows = aggregateRows(config, outcome.runs);
+  const std::vector<ModeTiming> timing = computeTiming(config, outcome.runs);
+  summary.wall_s = stopwatch.elapsedS();
+
+  summary.table = formatBenchTable(config, rows, outcome.runs, figures);
+  writeFile(out / "table.md", summary.table);
+  writeFile(out / "timing.md",
+            formatTimingTable(config, timing, summary.wall_s, outcome.generation_s));
+  nlohmann::json results = benchResultsJson(config, outcome.runs, rows, timing, figures);
+  results["wall_time_s"] = summary.wall_s;
+  results["generation"] = {{"generated", outcome.generated},
+                           {"reused", outcome.reused},
+                           {"wall_time_s", outcome.generation_s}};
+  writeFile(out / "results.json", results.dump(1) + "\n");
+
+  summary.runs = static_cast<int>(outcome.runs.size());
+  summary.failed = static_cast<int>(std::count_if(outcome.runs.begin(), outcome.runs.end(),
+                                                  [](const BenchRun& r) { return !r.ok; }));
+  return summary;
+}
+
+}  // namespace walkvio::bench

@@ -1,0 +1,31 @@
+#pragma once
+// `walkvio bench` as one call: the runs (runner.hpp), the figure data and its drawing, and the
+// reports written into the output folder: table.md, timing.md, results.json (figures/ holds the
+// PNGs and plot_data.json).
+
+#include <functional>
+#include <string>
+
+#include "walkvio/bench/config.hpp"
+#include "walkvio/bench/figures.hpp"
+#include "walkvio/bench/runner.hpp"
+
+namespace walkvio::bench {
+
+/// Draws the figures of `data` (figures.hpp). Returns an empty string when the script ran, else
+/// why it did not and the command that draws them by hand (the figures are then listed as
+/// skipped). Throws walkvio::Error when the script ran and failed.
+using DrawFigures = std::function<std::string(const FigureData& data)>;
+
+struct BenchSummary {
+  int runs = 0;
+  int failed = 0;
+  bool figures_ok = true;  ///< false when writing or drawing the figures failed
+  double wall_s = 0.0;
+  std::string table;  ///< table.md's text
+};
+
+BenchSummary runBenchmark(const BenchConfig& config, const std::string& out_dir, bool force,
+                          const BenchHooks& hooks, const DrawFigures& draw);
+
+}  // namespace walkvio::bench

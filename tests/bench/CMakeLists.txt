@@ -1,0 +1,7 @@
+walkvio_add_test(test_bench_aggregate SOURCES test_bench_aggregate.cpp DEPS walkvio::bench)
+
+# The figure scripts of tools/plots: compiled, run by hand and through the walkvio CLI.
+add_test(NAME plot_scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_scripts.sh $<TARGET_FILE:walkvio>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77)
