@@ -4,3 +4,7 @@ foreach(module ${WALKVIO_MODULES} apps)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The run loop's behaviour lock lives in tests/odometry before the odometry module exists.
+if(NOT odometry IN_LIST WALKVIO_MODULES)
+  add_subdirectory(odometry)
+endif()
