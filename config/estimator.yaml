@@ -16,7 +16,7 @@ estimator:
   repropagate_accel_bias: 0.1     # bias change that triggers re-integration [m/s^2]
   repropagate_gyro_bias: 0.01     # [rad/s]
   solver:
-    max_num_iterations: 5         # (VINS: 8) 5 is as accurate on the tuning data and 35 % cheaper
+    max_num_iterations: 5         # (VINS: 8) 5 is as accurate on walking data and 35 % cheaper
     max_solver_time_s: 0.04       # wall-time budget per optimization (VINS max_solver_time)
     reprojection_huber_px: 1.0    # Huber threshold on the weighted reprojection residual
     reprojection_sigma_px: 1.5    # pixel noise behind the reprojection weight focal / sigma
@@ -41,7 +41,7 @@ estimator:
     max_init_accel_deviation: 3.0 # [m/s^2] no initialization while |mean specific force| is off g
 imu:                              # densities: imu0/sensor.yaml's unless given here (Kalibr conventions)
   accel_noise_inflation: 10.0     # factors on the densities: datasheet values make the IMU
-  gyro_noise_inflation: 3.0       # overconfident on a walking robot (tuned on seed-101 data; README)
+  gyro_noise_inflation: 3.0       # overconfident on a walking robot (docs/architecture.md)
 #   accel_noise_density: 2.0e-3   # [m/s^2/sqrt(Hz)]
 #   gyro_noise_density: 1.7e-4    # [rad/s/sqrt(Hz)]
 #   accel_random_walk: 3.0e-3     # [m/s^3/sqrt(Hz)]
@@ -78,10 +78,10 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   wait_for_data_s: 0.2            # a frame waits this long (IMU time) for late joint data [s]
   joint_smoothing_s: 0.0125       # half window of the quadratic fit of joint angles at a frame (0: interpolate) [s]
   frame_rate_hz: 20.0             # leg-inertial: window frames per second
-  adaptive:                       # walk-vio's weight Gamma (design 2.4)
+  adaptive:                       # walk-vio's weight Gamma (paper eqs. 3-5 and 8, docs/legs.md)
     gamma_form: isotropic         # isotropic: sqrt(max Lambda) I; paper: P Lambda^1/2; principal: Lambda^1/2 P^T
     lambda_ref_px2: 1.0           # Lambda / lambda_ref = 1 gives weight 1 [px^2]; 1 = the paper's raw eigenvalues
-    gamma_min: 10.0               # clamp of sqrt(Lambda / lambda_ref), below (tuned: docs/legs.md)
+    gamma_min: 10.0               # clamp of sqrt(Lambda / lambda_ref), below (why: docs/legs.md)
     gamma_max: 30.0               # large motion: sqrt(Lambda_max) ~ 24-27 on the generated NMPC walks
     min_frames: 3                 # fewer window frames with motion: Gamma = I
   contact:                        # where contacts come from

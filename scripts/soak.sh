@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# Soak test (issue 11): a 10-minute generated walk through `walk-vio` in the Release build, twice:
+# Soak test: a 10-minute generated walk through `walk-vio` in the Release build, twice:
 #   1. under LeakSanitizer (GCC's liblsan preloaded into the unmodified binary: no rebuild, about
 #      1.5x slower): any leak at exit fails the run (exit 23);
 #   2. plain, for the memory and latency figures: no reset, resident memory after the first
 #      minute growing < 10 % to the end, and the per-minute median frame latency of the last
 #      minute no more than 1.5x the second minute's.
 # The sequence (4.6 GB of PNG) is generated once into DIR and reused.
-# Usage: bash scripts/soak.sh [DIR] [build-dir]      (default /tmp/walkvio-soak, build)
+# Usage: bash scripts/soak.sh [DIR] [build-dir]      (default $TMPDIR/walkvio-soak, build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-dir="${1:-/tmp/walkvio-soak}"
+dir="${1:-${TMPDIR:-/tmp}/walkvio-soak}"
 build="${2:-build}"
 walkvio="$build/apps/walkvio"
 lsan="$(gcc -print-file-name=liblsan.so)"
