@@ -22,9 +22,9 @@ done
 # name|Perl regex. Each pattern is tuned to history-like text only:
 #  - "#N" counts as an issue reference only after a space, "(" or "[" and when the number ends
 #    the word (so colours such as "#1f77b4" do not match); the log message "reset #N" is allowed.
-#  - a commit id is a 7-40 character hex word holding both a digit and a letter a-f, after
-#    "commit", "at" or inside parentheses (so decimal figures and hex constants such as
-#    0x9e3779b97f4a7c15 do not match).
+#  - a commit id is a free-standing 7-40 character hex word holding both a digit and a letter
+#    a-f: not part of a longer word, a number, a path or a colour, so decimal figures, hex
+#    constants such as 0x9e3779b97f4a7c15 and mantissas such as 4.76187114e-01 do not match.
 #  - a temporary path is allowed as the value of a VINS-Fusion config's output_path (a test input).
 patterns=(
   'session number|\b[Ss]ession [0-9]'
@@ -32,8 +32,7 @@ patterns=(
   'issue reference|(?<!reset )(?:^|(?<=[\s(\[]))#[0-9]{1,5}(?![0-9A-Za-z_])'
   'design section|\b[Dd]esign (?:sections?\b|[0-9])'
   'temporary path|(?<!output_path: \\")/tmp/'
-  'commit id|\b(?:[Cc]ommit|at)\s+(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}\b'
-  'commit id|\((?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,12}\)'
+  'commit id|(?<![\w.\-/#])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(?![\w+\-]|\.\w)'
   'target remark|\btarget (?:met|missed)\b'
   'machine description|\b(?:CI|idle) machine\b'
 )
