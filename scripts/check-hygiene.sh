@@ -6,7 +6,7 @@
 # README stays a short manual (at most 12288 bytes).
 #
 # Usage: bash scripts/check-hygiene.sh [SOURCE_DIR]   (default: the repository holding this script)
-# Prints every hit as file:line: text and exits 1 if there is any, 0 otherwise.
+# Prints every hit as file:line: text and exits 1 if there is any, 0 otherwise (2 if grep fails).
 set -euo pipefail
 
 root="${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
@@ -44,14 +44,20 @@ hits=0
 for entry in "${patterns[@]}"; do
   name="${entry%%|*}"
   regex="${entry#*|}"
+  rc=0
+  out=$(grep -rInP --exclude-dir=.git --exclude='*.png' --exclude='*.sha256' \
+          -e "$regex" "${existing[@]}") || rc=$?
+  if (( rc > 1 )); then
+    echo "check-hygiene: grep failed on the pattern '$name' (exit $rc)" >&2
+    exit 2
+  fi
   while IFS= read -r line; do
     [[ -z "$line" ]] && continue
     file="${line%%:*}"
     [[ "$file" == "$self" ]] && continue
     printf '%s  [%s]\n' "$line" "$name"
     hits=$((hits + 1))
-  done < <(grep -rInP --exclude-dir=.git --exclude='*.png' --exclude='*.sha256' \
-             -e "$regex" "${existing[@]}" 2>/dev/null || true)
+  done <<< "$out"
 done
 
 if [[ -f README.md ]]; then
