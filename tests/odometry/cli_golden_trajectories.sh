@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Behaviour lock: every mode's trajectory on two short generated sequences and the EuRoC excerpt,
 # with the deterministic config (the solver bound by its iteration count only), compared byte for
-# byte with golden_trajectories.sha256. A refactoring must leave every line of that file as it is.
-# A change that is meant to move the estimates regenerates the file and says why in its commit:
-#   bash tests/odometry/cli_golden_trajectories.sh build/apps/walkvio ../shared/fixtures/euroc_v101_micro --update
-# Usage: cli_golden_trajectories.sh WALKVIO EUROC_FIXTURE [--update]
+# byte with golden_trajectories.<compiler>.sha256. One file per compiler (CMake's compiler id: GNU
+# for the Release build, Clang for the sanitized test build): the two may round a libm call or a
+# constant fold differently. A refactoring must leave every line of both files as it is; a change
+# that is meant to move the estimates regenerates them (with each compiler's build) and says why:
+#   bash tests/odometry/cli_golden_trajectories.sh build/apps/walkvio ../shared/fixtures/euroc_v101_micro GNU --update
+# Usage: cli_golden_trajectories.sh WALKVIO EUROC_FIXTURE COMPILER_ID [--update]
 set -u
-bin="$1"; euroc="$2"; update="${3:-}"
+bin="$1"; euroc="$2"; compiler="$3"; update="${4:-}"
 here="$(cd "$(dirname "$0")" && pwd)"
-golden="$here/golden_trajectories.sha256"
+golden="$here/golden_trajectories.$compiler.sha256"
 det="$here/../../config/bench_deterministic.yaml"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -30,6 +32,9 @@ for seq in circle_large figure8_small; do
   for mode in vio vio-leg walk-vio leg-inertial; do run "$dir/$seq" "$seq" "$mode"; done
 done
 run "$dir/square_blind" square_blind leg-inertial
+if [ ! -f "$golden" ] && [ "$update" != "--update" ]; then
+  echo "no golden file for compiler $compiler ($golden): skipped"; exit 77
+fi
 if [ -d "$euroc" ]; then
   run "$euroc" euroc_v101_micro vio
 else
@@ -38,7 +43,8 @@ else
 fi
 
 if [ "$update" = "--update" ]; then
-  cp "$dir/actual.sha256" "$here/golden_trajectories.sha256"; echo "updated $here/golden_trajectories.sha256"; exit 0
+  cp "$dir/actual.sha256" "$here/golden_trajectories.$compiler.sha256"
+  echo "updated $here/golden_trajectories.$compiler.sha256"; exit 0
 fi
 if ! diff "$golden" "$dir/actual.sha256"; then fail "trajectories differ from $golden (lines above: < golden, > now)"; fi
 echo "ok: $(wc -l < "$dir/actual.sha256") trajectories bit-identical"
