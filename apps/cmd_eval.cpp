@@ -51,7 +51,7 @@ int runEval(const EvalArgs& args) {
     r.file = args.est[i];
     r.label = args.labels.empty() ? args.est[i] : args.labels[i];
     try {
-      r.result = eval::evaluate(ground_truth, io::readTrajectory(args.est[i]), options);
+      r.result = eval::evaluate(ground_truth, io::readEstimateTrajectory(args.est[i]), options);
     } catch (const ParseError&) {
       throw;
     } catch (const Error& e) {

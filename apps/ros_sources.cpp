@@ -16,6 +16,20 @@ namespace fs = std::filesystem;
 
 bool isBagPath(const std::string& path) { return fs::path(path).extension() == ".bag"; }
 
+namespace {
+
+/// How a written ros config names the robot: by model name when the file is the data directory's
+/// config/robots/<name>.yaml, else by its path relative to the bag's folder (the folder the ros
+/// config is read from), so that the config holds no absolute path.
+std::string recordedRobot(const std::string& robot_yaml, const fs::path& bag) {
+  const fs::path file = fs::absolute(robot_yaml).lexically_normal();
+  const fs::path robots = (fs::absolute(dataDir()) / "config" / "robots").lexically_normal();
+  if (file.parent_path() == robots) return file.stem().string();
+  return file.lexically_relative(fs::absolute(bag).parent_path()).string();
+}
+
+}  // namespace
+
 io::RunOutput runBag(const io::RunRequest& request, const std::string& ros_config) {
   const ros::RosConfig cfg = ros::rosConfigForBag(request.dataset, ros_config);
   io::SourceOptions options;
@@ -50,7 +64,7 @@ std::string folderToBag(const std::string& seq_dir, const std::string& bag_path,
   write.compression = ros::bagCompressionFromString(args.compression);
   write.png_images = args.png_images;
   ros::RosConfig cfg = ros::rosConfigForWrite(source, write, fs::absolute(calib).string());
-  if (!args.robot_config.empty()) cfg.robot = fs::absolute(args.robot_config).string();
+  if (!args.robot_config.empty()) cfg.robot = recordedRobot(args.robot_config, bag);
   ros::writeBag(bag_path, source, gt, cfg, write);
   ros::writeRosConfig(cfg_path.string(), cfg);
   log::info("wrote {} ({} IMU samples, {} stereo frames, {} joint states, {} ground-truth poses), "

@@ -29,6 +29,13 @@ fs::path resolve(const std::string& value, const fs::path& folder, const std::st
   return candidate;
 }
 
+/// What the dataset records for a config given as a name or a file: the name, or the file's stem
+/// (a dataset holds no absolute path; run resolves config/robots/<name>.yaml).
+std::string recordedName(const std::string& value) {
+  const fs::path p(value);
+  return p.has_parent_path() || p.has_extension() ? p.stem().string() : value;
+}
+
 void prepareOutput(const fs::path& out, bool force) {
   if (fs::exists(out) && !fs::is_directory(out)) {
     throw InvalidArgument(out.string() + " exists and is not a directory");
@@ -54,11 +61,11 @@ io::DatasetWriteSummary simulateSequence(const SimOptions& o,
   std::vector<io::SourceFile> sources;
   const fs::path motion_file = resolve(o.motion, "config/sim", "motion_");
   c.motion = io::loadMotionProfile(motion_file.string());
-  c.motion_name = o.motion;
+  c.motion_name = recordedName(o.motion);
   sources.push_back({"motion_profile", motion_file.string()});
   const fs::path robot_file = resolve(o.robot, "config/robots", "");
   c.robot = io::loadRobotConfig(robot_file.string());
-  c.robot_name = o.robot;
+  c.robot_name = recordedName(o.robot);
   sources.push_back({"robot", robot_file.string()});
   if (!o.config.empty()) {
     c.sensors = io::loadSensorConfig(o.config);

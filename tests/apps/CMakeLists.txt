@@ -22,3 +22,6 @@ walkvio_add_test(test_bench_aggregate
   SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
   DEPS walkvio::eval walkvio::estimator walkvio::io)
 target_include_directories(test_bench_aggregate PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+add_test(NAME cli_relocatable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_relocatable.sh $<TARGET_FILE:walkvio>)
+set_tests_properties(cli_relocatable PROPERTIES TIMEOUT 300 COST 40)

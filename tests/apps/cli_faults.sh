@@ -64,6 +64,37 @@ expect_error "letters in a joint number" "joint_states.csv:101:.*column 5" "${li
 fresh; edit "$m/cam0/data.csv" set-field 10 1 14x0
 expect_error "letters in an image stamp" "cam0/data.csv:11" "${vio[@]}"
 
+# --- a recording cut off mid-line (docs/real-logs.md): the last row is dropped with a warning ---
+for file in imu0/data.csv leg0/joint_states.csv leg0/contacts.csv leg0/foot_forces.csv; do
+  fresh; edit "$m/$file" cut-last-row 0.5
+  expect_ok "cut-off last row of $file" "$file:[0-9]+: incomplete last row" 0.05 "${li[@]}"
+done
+fresh; edit "$m/cam0/data.csv" cut-last-row 0.3
+expect_ok "cut-off last row of cam0/data.csv" "cam0/data.csv:[0-9]+: incomplete last row" 0.02 "${vio[@]}"
+fresh; edit "$m/state_groundtruth_estimate0/data.csv" cut-last-row 0.5
+"$bin" eval --gt "$dir/case" --est "$dir/base" > /dev/null 2> "$dir/err.txt"; code=$?
+if [ "$code" -eq 0 ] && grep -qE "state_groundtruth_estimate0/data.csv:[0-9]+: incomplete last row" "$dir/err.txt"; then
+  echo "ok   cut-off last row of the ground truth -> eval exit 0: $(grep -m1 incomplete "$dir/err.txt" | cut -c1-120)"
+else fail "cut-off last row of the ground truth: eval exit $code"; tail -3 "$dir/err.txt"; fi
+
+# --- estimates with repeated stamps (a relocalizing SLAM system) and cut-off estimates: eval ---
+# expect_eval NAME EXIT PATTERN: `walkvio eval` of $dir/est.tum against the sequence.
+expect_eval() {
+  local name="$1" want="$2" pattern="$3"
+  "$bin" eval --gt "$dir/base" --est "$dir/est.tum" > /dev/null 2> "$dir/err.txt"
+  local code=$?
+  if [ "$code" -ne "$want" ]; then fail "$name: eval exit $code, expected $want"; tail -3 "$dir/err.txt"; return; fi
+  if ! grep -qE -- "$pattern" "$dir/err.txt"; then fail "$name: no /$pattern/ on stderr"; tail -3 "$dir/err.txt"; return; fi
+  echo "ok   $name -> eval exit $want: $(grep -m1 -E -- "$pattern" "$dir/err.txt" | cut -c1-120)"
+}
+"$bin" run --dataset "$dir/base" --out "$dir/est0.tum" "${li[@]}" > /dev/null 2>&1 || fail "run for the eval cases"
+cp "$dir/est0.tum" "$dir/est.tum"; edit "$dir/est.tum" duplicate-row 40; edit "$dir/est.tum" duplicate-row 80
+expect_eval "repeated stamps in an estimate" 0 "est.tum: 2 row\(s\) repeat the stamp"
+cp "$dir/est0.tum" "$dir/est.tum"; edit "$dir/est.tum" cut-last-row 0.5
+expect_eval "cut-off last row of an estimate" 0 "est.tum:[0-9]+: incomplete last row"
+cp "$dir/est0.tum" "$dir/est.tum"; edit "$dir/est.tum" truncate-row 40
+expect_eval "truncated estimate line (not the last)" 1 "est.tum:4[0-9]:.*expected 8 columns"
+
 # --- non-finite values ---
 for v in nan inf -Inf; do
   fresh; edit "$m/imu0/data.csv" set-field 200 2 "$v"; edit "$m/imu0/data.csv" set-field 201 6 "$v"

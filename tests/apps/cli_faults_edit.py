@@ -4,6 +4,8 @@ Usage: cli_faults_edit.py FILE OP ARGS...  Data rows are counted from 1 after '#
 unlinked before it is rewritten, so a dataset copied with hard links (cp -al) keeps its original.
   set-field ROW COL TEXT     field COL (1-based) of data row ROW becomes TEXT
   truncate-row ROW           data row ROW keeps only its first half (characters)
+  cut-last-row FRACTION      the last data row keeps the first FRACTION of its characters and the
+                             file ends there, without a final newline (a recording cut off)
   duplicate-row ROW          data row ROW appears twice
   swap-rows ROW              data rows ROW and ROW+1 trade places
   shift-stamp ROW NS         data row ROW's stamp (column 1, integer ns) moves by NS
@@ -64,6 +66,11 @@ def main(path, op, *args):
         write(path, data[: int(len(data) * float(args[0]))])
         return
     lines, header, rows = split(read(path).decode())
+    if op == "cut-last-row":
+        i = rows[-1]
+        cut = lines[i][: int(len(lines[i]) * float(args[0]))]
+        write(path, ("\n".join(lines[:i] + [cut])).encode())
+        return
     if op == "set-field":
         i = rows[int(args[0]) - 1]
         fields = lines[i].split(",")

@@ -6,5 +6,6 @@ if(TARGET walkvio_io)
       test_alignment.cpp
       test_statistics.cpp
       test_relative_error.cpp
+      test_repeated_stamps.cpp
     DEPS walkvio::eval walkvio::io)
 endif()

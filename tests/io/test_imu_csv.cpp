@@ -126,7 +126,14 @@ TEST(ReadEurocImu, MalformedNumbersNameFileLineAndColumn) {
   };
   expect("letters", "1020,0.0x1,0,0,0,0,9.81\n", "column 2 ('0.0x1') is not a number");
   expect("range", "1020,0,1e999,0,0,0,9.81\n", "column 3 ('1e999') is out of range");
-  expect("truncated", "1020,0,0\n", "expected 7 columns, found 3");
+  // A short row followed by another is a corrupt file (a short LAST row is a cut-off recording).
+  expect("truncated", "1020,0,0\n1030,0,0,0,0,0,9.81\n", "expected 7 columns, found 3");
+}
+
+TEST(ReadEurocImu, ACutOffLastRowIsDropped) {
+  EXPECT_EQ(readEurocImu(writeCsv("cut", rows(0, 3) + "1030,0,0")).size(), 3U);
+  EXPECT_EQ(readEurocImu(writeCsv("cut_comma", rows(0, 3) + "1030,0,0,0,0,0,\n")).size(), 3U);
+  EXPECT_EQ(readEurocImu(writeCsv("cut_stamp", rows(0, 3) + "10")).size(), 3U);
 }
 
 TEST(ReadEurocImuNoise, AFileThatIsNotAMapIsAParseError) {

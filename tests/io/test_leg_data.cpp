@@ -215,13 +215,18 @@ TEST(ReadLegData, MalformedJointRowsNameFileAndLine) {
   const fs::path mav0 = makeMav0("bad_joints");
   const std::string good = jointCsv(identity(), false);  // header + 3 rows: lines 1..4
   const std::string path = (mav0 / "leg0" / "joint_states.csv").string();
-  write(mav0, "joint_states.csv", good + "1040,0,0\n");
+  const std::string next = "1050,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  write(mav0, "joint_states.csv", good + "1040,0,0\n" + next);  // short, not last: corrupt
   expectParseError(mav0, path, 5, "expected 13 columns, found 3");
+  write(mav0, "joint_states.csv", good + "1040,0,0");  // cut off while recording: dropped
+  EXPECT_EQ(readLegData(mav0.string(), jointOrder())->joints.size(), 3U);
+  write(mav0, "joint_states.csv", good + "1040,0,0,0,0,0,0,0,0,0,0,0,\n");
+  EXPECT_EQ(readLegData(mav0.string(), jointOrder())->joints.size(), 3U);
   write(mav0, "joint_states.csv", good + "1040,0,0,0,abc,0,0,0,0,0,0,0,0\n");
   expectParseError(mav0, path, 5, "column 5 ('abc')");
   write(mav0, "joint_states.csv", good + "1.04e3,0,0,0,0,0,0,0,0,0,0,0,0\n");
   expectParseError(mav0, path, 5, "column 1");
-  write(mav0, "joint_states.csv", good + "1040,0,0,0,0,0,0,0,0,0,0,0,\n");
+  write(mav0, "joint_states.csv", good + "1040,0,0,0,0,0,0,0,0,0,0,0,\n" + next);
   expectParseError(mav0, path, 5, "column 13 ('')");
 }
 
@@ -315,8 +320,10 @@ TEST(ReadLegData, MalformedContactsNameFileAndLine) {
   const std::string head = "#timestamp [ns],LF,RF,LH,RH\n10,1,1,1,1\n";
   const std::string path = write(mav0, "contacts.csv", head + "20,1,2,1,1\n");
   expectParseError(mav0, path, 3, "column 3 ('2'): a contact flag is 0 or 1");
-  write(mav0, "contacts.csv", head + "20,1,1,1\n");
+  write(mav0, "contacts.csv", head + "20,1,1,1\n30,1,1,1,1\n");
   expectParseError(mav0, path, 3, "expected 5 columns, found 4");
+  write(mav0, "contacts.csv", head + "20,1,1");  // a cut-off last row is dropped
+  EXPECT_EQ(readLegData(mav0.string(), jointOrder())->contacts.size(), 1U);
   write(mav0, "contacts.csv", head + "20,1,yes,1,1\n");
   expectParseError(mav0, path, 3, "column 3 ('yes')");
   write(mav0, "contacts.csv", "#timestamp [ns],LF,RF,LH,XX\n10,1,1,1,1\n");
@@ -390,8 +397,10 @@ TEST(ReadLegData, MalformedForcesNameFileAndLine) {
   const fs::path mav0 = makeMav0("bad_forces");
   write(mav0, "joint_states.csv", kJointsOk);
   const std::string path =
-      write(mav0, "foot_forces.csv", "#timestamp [ns],LF,RF,LH,RH\n10,1,2,3\n");
+      write(mav0, "foot_forces.csv", "#timestamp [ns],LF,RF,LH,RH\n10,1,2,3\n20,1,2,3,4\n");
   expectParseError(mav0, path, 2, "expected 5 columns, found 4");
+  write(mav0, "foot_forces.csv", "#timestamp [ns],LF,RF,LH,RH\n10,1,2,3,4\n20,1,2,3");
+  EXPECT_EQ(readLegData(mav0.string(), jointOrder())->forces.size(), 1U);
   write(mav0, "foot_forces.csv", "#timestamp [ns],LF,RF,LH,RH\n10,1,2,3,4\n20,1,2,x3,4\n");
   expectParseError(mav0, path, 3, "column 4 ('x3')");
   write(mav0, "foot_forces.csv", "#timestamp [ns],LF_fx,LF_fy,LF_fz,RF\n10,1,2,3,4\n");

@@ -53,13 +53,13 @@ TEST(ReadTum, ParsesStampsExactlyAndNormalizesQuaternions) {
 TEST(ReadTum, RejectsMalformedRowsNamingFileAndLine) {
   const auto read = [](const std::string& p) { return readTumTrajectory(p); };
   const std::string head = "# header\n1.0 0 0 0 0 0 0 1\n";
-  expectParseError(read, writeFile("cols.txt", head + "2.0 0 0 0 0 0 1\n"), 3,
+  const std::string tail = "9.0 0 0 0 0 0 0 1\n";  // a short row before it is a corrupt file
+  expectParseError(read, writeFile("cols.txt", head + "2.0 0 0 0 0 0 1\n" + tail), 3,
                    "expected 8 columns");
   expectParseError(read, writeFile("nan.txt", head + "2.0 0 nan 0 0 0 0 1\n"), 3, "column 3");
   expectParseError(read, writeFile("text.txt", head + "2.0 0 0 abc 0 0 0 1\n"), 3, "not a number");
   expectParseError(read, writeFile("stamp.txt", head + "2.0s 0 0 0 0 0 0 1\n"), 3, "column 1");
   expectParseError(read, writeFile("quat.txt", head + "2.0 0 0 0 0 0 0 0\n"), 3, "quaternion");
-  expectParseError(read, writeFile("dup.txt", head + "1.0 0 0 0 0 0 0 1\n"), 3, "duplicate");
   expectParseError(read, writeFile("order.txt", head + "0.5 0 0 0 0 0 0 1\n"), 3, "earlier");
   expectParseError(read, writeFile("inf.txt", head + "2.0 0 0 1e400 0 0 0 1\n"), 3, "column 4");
 }
@@ -98,21 +98,72 @@ TEST(ReadEuroc, Parses17ColumnsWithWFirstQuaternion) {
 TEST(ReadEuroc, RejectsMalformedRowsNamingFileAndLine) {
   const auto read = [](const std::string& p) { return readEurocGroundTruth(p); };
   const std::string head = "#t\n1,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n";
-  expectParseError(read, writeFile("e_cols.csv", head + "2,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
-                   "expected 17 columns");
+  const std::string tail = "9,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  expectParseError(read, writeFile("e_cols.csv", head + "2,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0\n" + tail),
+                   3, "expected 17 columns");
   expectParseError(read, writeFile("e_num.csv", head + "2,0,x,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
                    "column 3");
   expectParseError(read, writeFile("e_t.csv", head + "2.5,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
                    "not an integer");
   expectParseError(read, writeFile("e_q.csv", head + "2,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
                    "quaternion");
-  expectParseError(read, writeFile("e_dup.csv", head + "1,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
-                   "duplicate");
   expectParseError(read, writeFile("e_ord.csv", head + "0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
                    "earlier");
   expectParseError(read, writeFile("e_empty.csv", head + "2,0,,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n"), 3,
                    "column 3");
   expectParseError(read, writeFile("e_first.csv", "1,2,3\n"), 1, "expected 17 columns");
+}
+
+TEST(ReadTum, RepeatedStampsKeepEveryRowOfAnEstimateAndTheFirstOfGroundTruth) {
+  const std::string path = writeFile("repeat.txt",
+                                     "1.0 0 0 0 0 0 0 1\n"
+                                     "1.0 5 0 0 0 0 0 1\n"  // relocalized: a second pose for 1.0
+                                     "2.0 0 0 0 0 0 0 1\n"
+                                     "2.0 6 0 0 0 0 0 1\n"
+                                     "2.0 7 0 0 0 0 0 1\n"
+                                     "3.0 0 0 0 0 0 0 1\n");
+  const auto all = readEstimateTrajectory(path);
+  ASSERT_EQ(all.size(), 6U);
+  EXPECT_EQ(all[1].t_ns, all[0].t_ns);
+  EXPECT_EQ(all[1].T_world_body.translation().x(), 5.0);
+  EXPECT_EQ(all[4].T_world_body.translation().x(), 7.0);
+  const auto first = readTrajectory(path);
+  ASSERT_EQ(first.size(), 3U);
+  for (const StampedPose& p : first) EXPECT_EQ(p.T_world_body.translation().x(), 0.0);
+  // A stamp going back stays an error in both.
+  const std::string back =
+      writeFile("back.txt", "1.0 0 0 0 0 0 0 1\n1.0 0 0 0 0 0 0 1\n0.5 0 0 0 0 0 0 1\n");
+  expectParseError(readEstimateTrajectory, back, 3, "earlier");
+}
+
+TEST(ReadEuroc, RepeatedGroundTruthStampsKeepTheFirstRow) {
+  const std::string row = ",0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  const auto states =
+      readEurocGroundTruth(writeFile("e_rep.csv", "1,0" + row + "1,4" + row + "2,0" + row));
+  ASSERT_EQ(states.size(), 2U);
+  EXPECT_EQ(states[0].T_world_body.translation().x(), 0.0);
+  EXPECT_EQ(states[1].t_ns, 2);
+}
+
+TEST(ReadTrajectory, AnIncompleteLastRowIsDroppedAnywhereElseItIsAnError) {
+  const std::string tum = "1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n";
+  EXPECT_EQ(readTumTrajectory(writeFile("cut.txt", tum + "3.0 0 0 0 0")).size(), 2U);
+  EXPECT_EQ(readTumTrajectory(writeFile("cut_nl.txt", tum + "3.0 0 0 0 0 0 0\n")).size(), 2U);
+  expectParseError([](const std::string& p) { return readTumTrajectory(p); },
+                   writeFile("cut_mid.txt", "1.0 0 0 0 0\n" + tum), 1, "expected 8 columns");
+  const std::string row = "0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n";
+  const std::string gt = "#t\n1," + row + "2," + row;
+  EXPECT_EQ(readEurocGroundTruth(writeFile("e_cut.csv", gt + "3,0,0,0,1,0,0")).size(), 2U);
+  EXPECT_EQ(
+      readEurocGroundTruth(writeFile("e_cut2.csv", gt + "3,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,")).size(),
+      2U);
+  EXPECT_EQ(readTrajectory(writeFile("e_cut3.csv", gt + "3,0,0,0,1,0")).size(), 2U);
+  expectParseError([](const std::string& p) { return readEurocGroundTruth(p); },
+                   writeFile("e_cut_mid.csv", "#t\n1," + row + "2,0,0,0\n3," + row), 3,
+                   "expected 17 columns");
+  // A row longer than the others is never a cut-off one.
+  expectParseError([](const std::string& p) { return readTumTrajectory(p); },
+                   writeFile("long.txt", tum + "3.0 0 0 0 0 0 0 1 9\n"), 3, "expected 8 columns");
 }
 
 TEST(ResolveTrajectoryPath, DatasetFolderResolvesToItsGroundTruth) {

@@ -71,12 +71,22 @@ TEST(EurocImages, MalformedListsThrowWithTheLine) {
       EXPECT_EQ(e.line(), line) << e.what();
     }
   };
-  expectLine("#t,f\n100,100.png\n200 200.png\n", 3);
+  // A short row followed by another is a corrupt list; a short LAST row is dropped (see below).
+  expectLine("#t,f\n100,100.png\n200 200.png\n300,300.png\n", 3);
   expectLine("#t,f\n100,100.png\nabc,200.png\n", 3);
   expectLine("#t,f\n200,200.png\n100,100.png\n", 3);
-  expectLine("#t,f\n100,\n", 2);
+  expectLine("#t,f\n100,\n200,200.png\n", 2);
   EXPECT_THROW(readEurocImageList((walkvio::testing::makeTempDir("euroc_none")).string()),
                ParseError);
+}
+
+TEST(EurocImages, ACutOffLastRowIsDropped) {
+  for (const char* tail : {"200", "200,", "200\n", "200,  \r\n"}) {
+    const ImageList list =
+        readEurocImageList(camDir("euroc_cut", std::string("#t,f\n100,100.png\n") + tail).string());
+    ASSERT_EQ(list.images.size(), 1u) << tail;
+    EXPECT_TRUE(list.missing.empty()) << tail;
+  }
 }
 
 }  // namespace

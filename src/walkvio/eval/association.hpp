@@ -18,7 +18,9 @@ struct AssociationOptions {
 };
 
 /// Index pairs (estimate, ground truth), sorted by estimate index. Both inputs must be sorted
-/// increasing (the trajectory readers guarantee it); throws InvalidArgument otherwise.
+/// non-decreasing (the trajectory readers guarantee it); throws InvalidArgument otherwise. Repeated
+/// estimate stamps (a relocalized SLAM estimate) compete like any other: the first of them wins a
+/// tie, a later one takes the closest ground-truth stamp still free within max_dt, or none.
 std::vector<std::pair<std::size_t, std::size_t>> associate(const std::vector<TimeNs>& est_t_ns,
                                                            const std::vector<TimeNs>& gt_t_ns,
                                                            const AssociationOptions& options = {});

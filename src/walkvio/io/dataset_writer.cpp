@@ -132,8 +132,9 @@ std::string legSensorYaml(const sim::Generator& gen) {
   s +=
       "comment: simulated quadruped joint encoders at rate_hz; joint_states.csv holds positions "
       "[rad] then velocities [rad/s] in joint_names order; foot_forces.csv in the body frame [N]\n";
+  // The model by name only (config/robots/<robot_model>.yaml of the data directory names the
+  // URDF): the dataset holds no absolute path and can be moved to another machine.
   s += "robot_model: " + gen.config().robot_name + "\n";
-  s += "urdf: " + robot.urdf_path + "\n";
   s += "rate_hz: " + numberText(c.rate_hz) + "\n";
   s += "joint_names: [";
   for (std::size_t i = 0; i < robot.joint_order.size(); ++i) {

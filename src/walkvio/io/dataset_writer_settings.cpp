@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
 #include "walkvio/io/sim_config_yaml.hpp"
@@ -172,7 +174,7 @@ std::string bodyYaml(const sim::Generator& gen, const std::vector<SourceFile>& s
     YAML::Node src;
     for (const SourceFile& f : sources) {
       YAML::Node entry;
-      entry["file"] = f.path;
+      entry["file"] = std::filesystem::path(f.path).filename().string();  // no absolute path
       try {
         entry["content"] = YAML::LoadFile(f.path);
       } catch (const YAML::Exception& e) {

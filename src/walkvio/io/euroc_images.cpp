@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
@@ -41,6 +43,19 @@ std::string listSummary(const std::vector<TimeNs>& stamps) {
   return out;
 }
 
+/// A recording cut off mid-line leaves a last row without its comma or its file name: that row
+/// is dropped with a warning (text_table.hpp's rule for the other CSV files).
+void dropIncompleteLastImageRow(std::vector<std::pair<std::size_t, std::string>>& rows,
+                                const std::string& file) {
+  if (rows.empty()) return;
+  const std::string& text = rows.back().second;
+  const auto comma = text.find(',');
+  if (comma != std::string::npos && !trim(text.substr(comma + 1)).empty()) return;
+  log::warn("{}:{}: incomplete last row (no file name; the recording was cut off), row dropped",
+            file, rows.back().first);
+  rows.pop_back();
+}
+
 }  // namespace
 
 ImageList readEurocImageList(const std::string& cam_dir) {
@@ -48,15 +63,18 @@ ImageList readEurocImageList(const std::string& cam_dir) {
   const std::string file = list_path.string();
   std::ifstream in(list_path);
   if (!in) throw ParseError(file, "cannot open image list");
-  ImageList list;
+  // The data lines (trimmed, not empty, not a '#' comment) with their 1-based line numbers.
+  std::vector<std::pair<std::size_t, std::string>> rows;
   std::string raw;
-  std::size_t line = 0;
+  for (std::size_t number = 1; std::getline(in, raw); ++number) {
+    std::string text = trim(raw);
+    if (!text.empty() && text[0] != '#') rows.emplace_back(number, std::move(text));
+  }
+  dropIncompleteLastImageRow(rows, file);
+  ImageList list;
   bool have_previous = false;
   TimeNs previous = 0;
-  while (std::getline(in, raw)) {
-    ++line;
-    const std::string text = trim(raw);
-    if (text.empty() || text[0] == '#') continue;
+  for (const auto& [line, text] : rows) {
     const auto comma = text.find(',');
     if (comma == std::string::npos) throw ParseError(file, line, "expected '<t_ns>,<file>'");
     const TimeNs t_ns = parseStamp(trim(text.substr(0, comma)), file, line);

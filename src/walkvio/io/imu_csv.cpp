@@ -49,7 +49,8 @@ std::vector<ImuSample> readEurocImu(const std::string& path, ImuReadReport* repo
   ImuReadReport& r = report != nullptr ? *report : local;
   std::vector<ImuSample> samples;
   std::vector<std::size_t> lines;
-  const std::vector<TableRow> rows = readTable(path, Separator::kComma);
+  std::vector<TableRow> rows = readTable(path, Separator::kComma);
+  dropIncompleteLastRow(rows, 7, path);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const TableRow& row = rows[i];
     requireColumns(row, 7, path);

@@ -205,8 +205,9 @@ std::vector<std::string> jointColumnNames(const std::string& file,
 std::vector<JointState> readJointStates(const std::string& file, const LegSensorInfo& sensor,
                                         const std::vector<std::string>& joint_order,
                                         TableReadCounts& counts) {
-  const std::vector<TableRow> rows = readTable(file, Separator::kComma);
+  std::vector<TableRow> rows = readTable(file, Separator::kComma);
   const std::vector<std::string> names = jointColumnNames(file, rows, sensor, joint_order);
+  dropIncompleteLastRow(rows, names.size() + 1, file);
   const std::map<std::string, std::size_t> index = columnIndex(names, file);
 
   const std::size_t n = joint_order.size();
@@ -294,7 +295,7 @@ std::string legColumnName(const LegSensorInfo& sensor, int l) {
 
 std::vector<ContactState> readContacts(const std::string& file, const LegSensorInfo& sensor,
                                        TableReadCounts& counts) {
-  const std::vector<TableRow> rows = readTable(file, Separator::kComma);
+  std::vector<TableRow> rows = readTable(file, Separator::kComma);
   const std::vector<std::string> names = headerNames(file);
   std::array<std::size_t, kNumLegs> column{2, 3, 4, 5};  // header-less: LF RF LH RH
   std::size_t expected = static_cast<std::size_t>(kNumLegs) + 1;
@@ -309,6 +310,7 @@ std::vector<ContactState> readContacts(const std::string& file, const LegSensorI
     }
     expected = names.size() + 1;
   }
+  dropIncompleteLastRow(rows, expected, file);
 
   std::vector<ContactState> contacts;
   contacts.reserve(rows.size());
@@ -408,8 +410,9 @@ ForceLayout forceLayout(const std::string& file, const std::vector<TableRow>& ro
 
 std::vector<FootForces> readFootForces(const std::string& file, const LegSensorInfo& sensor,
                                        TableReadCounts& counts) {
-  const std::vector<TableRow> rows = readTable(file, Separator::kComma);
+  std::vector<TableRow> rows = readTable(file, Separator::kComma);
   const ForceLayout layout = forceLayout(file, rows, sensor);
+  dropIncompleteLastRow(rows, layout.expected_columns, file);
   std::vector<FootForces> forces;
   forces.reserve(rows.size());
   std::vector<double> values;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/log.hpp"
 
 namespace walkvio::io {
 
@@ -145,6 +146,19 @@ void requireColumns(const TableRow& row, std::size_t expected, const std::string
                      "expected " + std::to_string(expected) + " columns, found " +
                          std::to_string(row.fields.size()));
   }
+}
+
+bool dropIncompleteLastRow(std::vector<TableRow>& rows, std::size_t expected,
+                           const std::string& file) {
+  if (rows.empty()) return false;
+  const TableRow& last = rows.back();
+  const std::size_t n = last.fields.size();
+  const bool cut = n < expected || (n == expected && n > 0 && last.fields.back().empty());
+  if (!cut) return false;
+  log::warn("{}:{}: incomplete last row ({} of {} columns; the recording was cut off), row dropped",
+            file, last.line, n == expected ? n - 1 : n, expected);
+  rows.pop_back();
+  return true;
 }
 
 }  // namespace walkvio::io

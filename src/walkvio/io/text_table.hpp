@@ -44,4 +44,11 @@ bool isNonFiniteText(std::string_view field);
 /// Throws ParseError unless row has exactly `expected` fields.
 void requireColumns(const TableRow& row, std::size_t expected, const std::string& file);
 
+/// A recording cut off mid-line (often without the final newline) leaves a last row with fewer
+/// than `expected` fields, or with an empty last field when the cut fell just after a comma. Such a
+/// LAST row is dropped with a warning naming the file and line, and true is returned; an
+/// incomplete row anywhere else is left to requireColumns (a corrupt file is an error).
+bool dropIncompleteLastRow(std::vector<TableRow>& rows, std::size_t expected,
+                           const std::string& file);
+
 }  // namespace walkvio::io

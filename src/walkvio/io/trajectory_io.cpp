@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/log.hpp"
 #include "walkvio/io/text_table.hpp"
 
 namespace walkvio::io {
@@ -25,12 +26,45 @@ Eigen::Quaterniond normalizedQuaternion(const Eigen::Quaterniond& q, const std::
   return Eigen::Quaterniond(q.coeffs() / norm);
 }
 
-void requireIncreasing(TimeNs previous, TimeNs current, bool has_previous, const std::string& file,
-                       std::size_t line) {
-  if (!has_previous) return;
-  if (current == previous) throw ParseError(file, line, "duplicate timestamp");
-  if (current < previous) throw ParseError(file, line, "timestamp earlier than the previous row");
-}
+/// Counts the rows stamped like the row before them and decides whether each is kept; a stamp
+/// earlier than the previous row's is an error.
+class StampSequence {
+ public:
+  StampSequence(const std::string& file, RepeatedStamps repeated)
+      : file_(file), repeated_(repeated) {}
+
+  /// True when the row at `line` stamped t_ns is kept.
+  bool accept(TimeNs t_ns, std::size_t line) {
+    if (has_previous_ && t_ns < previous_) {
+      throw ParseError(file_, line, "timestamp earlier than the previous row");
+    }
+    const bool repeat = has_previous_ && t_ns == previous_;
+    has_previous_ = true;
+    previous_ = t_ns;
+    if (!repeat) return true;
+    if (count_ == 0) first_line_ = line;
+    ++count_;
+    return repeated_ == RepeatedStamps::kKeepAll;
+  }
+
+  /// The one warning about repeated stamps, if there were any.
+  void warn() const {
+    if (count_ == 0) return;
+    log::warn("{}: {} row(s) repeat the stamp of the row before them (first at line {}); {}", file_,
+              count_, first_line_,
+              repeated_ == RepeatedStamps::kKeepAll
+                  ? "kept, and associated one to one, closest first"
+                  : "only the first row of each stamp is kept");
+  }
+
+ private:
+  std::string file_;
+  RepeatedStamps repeated_;
+  bool has_previous_ = false;
+  TimeNs previous_ = 0;
+  std::size_t count_ = 0;
+  std::size_t first_line_ = 0;
+};
 
 Eigen::Vector3d parseVector(const TableRow& row, std::size_t first, const std::string& file) {
   return {parseDouble(row.fields[first], file, row.line, first + 1),
@@ -40,24 +74,26 @@ Eigen::Vector3d parseVector(const TableRow& row, std::size_t first, const std::s
 
 }  // namespace
 
-std::vector<StampedPose> readTumTrajectory(const std::string& path) {
-  const std::vector<TableRow> rows = readTable(path, Separator::kCommaOrWhitespace);
+std::vector<StampedPose> readTumTrajectory(const std::string& path, RepeatedStamps repeated) {
+  std::vector<TableRow> rows = readTable(path, Separator::kCommaOrWhitespace);
+  dropIncompleteLastRow(rows, 8, path);
   std::vector<StampedPose> poses;
   poses.reserve(rows.size());
+  StampSequence stamps(path, repeated);
   for (const TableRow& row : rows) {
     requireColumns(row, 8, path);
     StampedPose pose;
     pose.t_ns = parseSecondsField(row.fields[0], path, row.line, 1);
-    requireIncreasing(poses.empty() ? 0 : poses.back().t_ns, pose.t_ns, !poses.empty(), path,
-                      row.line);
+    const bool keep = stamps.accept(pose.t_ns, row.line);
     const Eigen::Vector3d p = parseVector(row, 1, path);
     const Eigen::Quaterniond q(parseDouble(row.fields[7], path, row.line, 8),   // w
                                parseDouble(row.fields[4], path, row.line, 5),   // x
                                parseDouble(row.fields[5], path, row.line, 6),   // y
                                parseDouble(row.fields[6], path, row.line, 7));  // z
     pose.T_world_body = Se3(normalizedQuaternion(q, path, row.line), p);
-    poses.push_back(pose);
+    if (keep) poses.push_back(pose);
   }
+  stamps.warn();
   return poses;
 }
 
@@ -76,8 +112,9 @@ void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>&
   if (std::fclose(out) != 0 || failed) throw Error(path + ": write failed");
 }
 
-std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path) {
-  const std::vector<TableRow> rows = readTable(path, Separator::kComma);
+std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path,
+                                                   RepeatedStamps repeated) {
+  std::vector<TableRow> rows = readTable(path, Separator::kComma);
   std::vector<GroundTruthState> states;
   states.reserve(rows.size());
   const std::size_t n_columns = rows.empty() ? 17 : rows.front().fields.size();
@@ -86,12 +123,13 @@ std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path) {
                      "expected 17 columns (EuRoC ground truth) or 8 (pose only), found " +
                          std::to_string(n_columns));
   }
+  dropIncompleteLastRow(rows, n_columns, path);
+  StampSequence stamps(path, repeated);
   for (const TableRow& row : rows) {
     requireColumns(row, n_columns, path);
     GroundTruthState state;
     state.t_ns = parseInt64(row.fields[0], path, row.line, 1);
-    requireIncreasing(states.empty() ? 0 : states.back().t_ns, state.t_ns, !states.empty(), path,
-                      row.line);
+    const bool keep = stamps.accept(state.t_ns, row.line);
     const Eigen::Vector3d p = parseVector(row, 1, path);
     const Eigen::Quaterniond q(parseDouble(row.fields[4], path, row.line, 5),   // w
                                parseDouble(row.fields[5], path, row.line, 6),   // x
@@ -103,8 +141,9 @@ std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path) {
       state.gyro_bias_rad_s = parseVector(row, 11, path);
       state.accel_bias_m_s2 = parseVector(row, 14, path);
     }
-    states.push_back(state);
+    if (keep) states.push_back(state);
   }
+  stamps.warn();
   return states;
 }
 
@@ -123,7 +162,7 @@ std::string resolveTrajectoryPath(const std::string& path_or_dir) {
   throw ParseError(path_or_dir, "no such file or folder");
 }
 
-std::vector<StampedPose> readTrajectory(const std::string& path_or_dir) {
+std::vector<StampedPose> readTrajectory(const std::string& path_or_dir, RepeatedStamps repeated) {
   const std::string path = resolveTrajectoryPath(path_or_dir);
   // EuRoC CSV: commas and an integer nanosecond stamp in the first field of the first data row.
   std::ifstream in(path);
@@ -133,12 +172,16 @@ std::vector<StampedPose> readTrajectory(const std::string& path_or_dir) {
   const std::size_t comma = line.find(',');
   const bool euroc = comma != std::string::npos && comma > 0 &&
                      line.substr(0, comma).find_first_not_of("0123456789") == std::string::npos;
-  if (!euroc) return readTumTrajectory(path);
+  if (!euroc) return readTumTrajectory(path, repeated);
   std::vector<StampedPose> poses;
-  for (const GroundTruthState& s : readEurocGroundTruth(path)) {
+  for (const GroundTruthState& s : readEurocGroundTruth(path, repeated)) {
     poses.push_back({s.t_ns, s.T_world_body});
   }
   return poses;
+}
+
+std::vector<StampedPose> readEstimateTrajectory(const std::string& path_or_dir) {
+  return readTrajectory(path_or_dir, RepeatedStamps::kKeepAll);
 }
 
 }  // namespace walkvio::io

@@ -9,10 +9,18 @@
 
 namespace walkvio::io {
 
+/// What a reader does with a row stamped like the row before it. An estimate keeps them (a SLAM
+/// system writes a second pose for a stamp after a relocalization or a keyframe update; the
+/// association takes them one to one, closest first); ground truth keeps the first. Either way one
+/// warning gives the count. A stamp earlier than the previous row's stays an error.
+enum class RepeatedStamps { kKeepFirst, kKeepAll };
+
 /// Reads a TUM trajectory. Rows: exactly 8 fields separated by spaces/tabs (commas tolerated).
 /// Throws ParseError naming file and line on a wrong column count, a non-numeric field, a
-/// quaternion that cannot be normalized, or stamps that are not strictly increasing.
-std::vector<StampedPose> readTumTrajectory(const std::string& path);
+/// quaternion that cannot be normalized, or stamps that decrease. An incomplete last row (a cut-off
+/// recording) is dropped with a warning.
+std::vector<StampedPose> readTumTrajectory(const std::string& path,
+                                           RepeatedStamps repeated = RepeatedStamps::kKeepFirst);
 
 /// Writes poses as TUM with 9 decimals on time and 9 on position, 12 on the quaternion.
 /// Throws walkvio::Error if the file cannot be written.
@@ -20,7 +28,8 @@ void writeTumTrajectory(const std::string& path, const std::vector<StampedPose>&
 
 /// Reads a EuRoC ground-truth CSV (17 columns; 8-column pose-only files are accepted as well).
 /// Same validation as readTumTrajectory.
-std::vector<GroundTruthState> readEurocGroundTruth(const std::string& path);
+std::vector<GroundTruthState> readEurocGroundTruth(
+    const std::string& path, RepeatedStamps repeated = RepeatedStamps::kKeepFirst);
 
 /// Resolves what a user gives as a trajectory: a dataset folder
 /// (<dir>/mav0/state_groundtruth_estimate0 /data.csv, <dir>/state_groundtruth_estimate0/data.csv)
@@ -29,6 +38,10 @@ std::string resolveTrajectoryPath(const std::string& path_or_dir);
 
 /// Reads any supported trajectory (TUM or EuRoC CSV, or a dataset folder), telling the two formats
 /// apart by content: comma-separated rows with an integer first field are EuRoC.
-std::vector<StampedPose> readTrajectory(const std::string& path_or_dir);
+std::vector<StampedPose> readTrajectory(const std::string& path_or_dir,
+                                        RepeatedStamps repeated = RepeatedStamps::kKeepFirst);
+
+/// readTrajectory for an estimate: repeated stamps are kept.
+std::vector<StampedPose> readEstimateTrajectory(const std::string& path_or_dir);
 
 }  // namespace walkvio::io
