@@ -13,7 +13,7 @@ set(src ${PROJECT_SOURCE_DIR}/src/walkvio)
 add_library(walkvio_fuzz_parsers STATIC
   ${src}/io/text_table.cpp ${src}/io/imu_csv.cpp ${src}/io/euroc_images.cpp
   ${src}/io/leg_data.cpp ${src}/io/trajectory_io.cpp ${src}/io/estimator_config.cpp
-  ${src}/io/robot_config_yaml.cpp ${src}/io/camera_yaml.cpp ${src}/io/opencv_yaml.cpp ${src}/io/sim_config_yaml.cpp
+  ${src}/io/robot_config_yaml.cpp ${src}/io/camera_yaml.cpp ${src}/io/opencv_yaml.cpp ${src}/io/yaml_reader.cpp ${src}/io/sim_config_yaml.cpp
   ${src}/io/motion_profile_yaml.cpp
   ${src}/vision/camera_model.cpp ${src}/sim/motion_profile.cpp ${src}/sim/sensor_config.cpp
   ${src}/legs/contact_detector.cpp ${src}/estimator/adaptive_weight.cpp)

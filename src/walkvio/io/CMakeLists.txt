@@ -7,6 +7,7 @@ walkvio_add_library(io
     imu_csv.cpp
     camera_yaml.cpp
     opencv_yaml.cpp
+    yaml_reader.cpp
     euroc_images.cpp
     robot_config_yaml.cpp
     motion_profile_yaml.cpp
