@@ -8,9 +8,11 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
 #include "walkvio/io/dataset_writer_settings.hpp"
+#include "walkvio/io/sensor_yaml_keys.hpp"
 
 namespace walkvio::io {
 namespace fs = std::filesystem;
+namespace key = sensor_yaml;
 namespace {
 
 /// A CSV file filled through an in-memory buffer (flushed every ~1 MB).
@@ -79,6 +81,14 @@ std::string matrixYaml(const char* key, const Se3& T) {
   return s;
 }
 
+/// Appends "key: value\n" (`value` may end in a comment).
+void keyLine(std::string& s, const char* name, const std::string& value) {
+  s += name;
+  s += ": ";
+  s += value;
+  s += '\n';
+}
+
 std::string cameraSensorYaml(const sim::Generator& gen, int cam) {
   const sim::CameraRigConfig& c = gen.config().sensors.camera;
   std::string s;
@@ -88,14 +98,16 @@ std::string cameraSensorYaml(const sim::Generator& gen, int cam) {
   s += std::to_string(cam);
   s += cam == 0 ? " = left\n" : " = right\n";
   s += "# Sensor extrinsics wrt. the body (= imu0) frame: p_body = T_BS * p_cam.\n";
-  s += matrixYaml("T_BS", gen.cameraRig().T_body_cam(cam));
-  s += "rate_hz: " + numberText(c.rate_hz) + "\n";
-  s += "resolution: [" + std::to_string(c.width_px) + ", " + std::to_string(c.height_px) + "]\n";
-  s += "camera_model: pinhole\n";
-  s += "intrinsics: [" + numberText(c.fx_px) + ", " + numberText(c.fy_px) + ", " +
-       numberText(c.cx_px) + ", " + numberText(c.cy_px) + "]  # fu, fv, cu, cv\n";
-  s += "distortion_model: radial-tangential\n";
-  s += "distortion_coefficients: [0, 0, 0, 0]\n";
+  s += matrixYaml(key::kTBS, gen.cameraRig().T_body_cam(cam));
+  keyLine(s, key::kRateHz, numberText(c.rate_hz));
+  keyLine(s, key::kResolution,
+          "[" + std::to_string(c.width_px) + ", " + std::to_string(c.height_px) + "]");
+  keyLine(s, key::kCameraModel, "pinhole");
+  keyLine(s, key::kIntrinsics,
+          "[" + numberText(c.fx_px) + ", " + numberText(c.fy_px) + ", " + numberText(c.cx_px) +
+              ", " + numberText(c.cy_px) + "]  # fu, fv, cu, cv");
+  keyLine(s, key::kDistortionModel, "radial-tangential");
+  keyLine(s, key::kDistortionCoefficients, "[0, 0, 0, 0]");
   s += "exposure_s: " + numberText(c.exposure_s) + "\n";
   s += "blur_samples: " + std::to_string(c.blur_samples) + "\n";
   s += "pixel_noise_std: " + numberText(c.pixel_noise_std) + "  # [gray levels]\n";
@@ -108,14 +120,14 @@ std::string imuSensorYaml(const sim::Generator& gen) {
   s += "# walk-vio generated IMU (EuRoC sensor.yaml keys)\n";
   s += "sensor_type: imu\n";
   s += "comment: simulated BMI055-class IMU; the body frame is the IMU frame\n";
-  s += matrixYaml("T_BS", Se3::identity());
-  s += "rate_hz: " + numberText(c.rate_hz) + "\n";
+  s += matrixYaml(key::kTBS, Se3::identity());
+  keyLine(s, key::kRateHz, numberText(c.rate_hz));
   s += "# inertial sensor noise model parameters (static)\n";
-  s += "gyroscope_noise_density: " + numberText(c.gyro_noise_density) + "  # [rad/s/sqrt(Hz)]\n";
-  s += "gyroscope_random_walk: " + numberText(c.gyro_random_walk) + "  # [rad/s^2/sqrt(Hz)]\n";
-  s += "accelerometer_noise_density: " + numberText(c.accel_noise_density) +
-       "  # [m/s^2/sqrt(Hz)]\n";
-  s += "accelerometer_random_walk: " + numberText(c.accel_random_walk) + "  # [m/s^3/sqrt(Hz)]\n";
+  keyLine(s, key::kGyroNoiseDensity, numberText(c.gyro_noise_density) + "  # [rad/s/sqrt(Hz)]");
+  keyLine(s, key::kGyroRandomWalk, numberText(c.gyro_random_walk) + "  # [rad/s^2/sqrt(Hz)]");
+  keyLine(s, key::kAccelNoiseDensity,
+          numberText(c.accel_noise_density) + "  # [m/s^2/sqrt(Hz)]");
+  keyLine(s, key::kAccelRandomWalk, numberText(c.accel_random_walk) + "  # [m/s^3/sqrt(Hz)]");
   s += "internal_rate_hz: " + numberText(gen.imu().internalRateHz()) + "\n";
   s += "lowpass_cutoff_hz: " + numberText(c.lowpass_cutoff_hz) +
        "  # zero-phase FIR before decimation\n";
@@ -132,19 +144,19 @@ std::string legSensorYaml(const sim::Generator& gen) {
   s +=
       "comment: simulated quadruped joint encoders at rate_hz; joint_states.csv holds positions "
       "[rad] then velocities [rad/s] in joint_names order; foot_forces.csv in the body frame [N]\n";
-  s += "robot_model: " + gen.config().robot_name + "\n";
+  keyLine(s, key::kRobotModel, gen.config().robot_name);
   s += "urdf: " + robot.urdf_path + "\n";
-  s += "rate_hz: " + numberText(c.rate_hz) + "\n";
-  s += "joint_names: [";
+  keyLine(s, key::kRateHz, numberText(c.rate_hz));
+  std::string names = "[";
   for (std::size_t i = 0; i < robot.joint_order.size(); ++i) {
-    s += (i ? ", " : "") + robot.joint_order[i];
+    names += (i ? ", " : "") + robot.joint_order[i];
   }
-  s += "]\n";
-  s += "legs: [LF, RF, LH, RH]\n";
-  s += "encoder_noise_rad: " + numberText(noise) + "\n";
+  keyLine(s, key::kJointNames, names + "]");
+  keyLine(s, key::kLegs, "[LF, RF, LH, RH]");
+  keyLine(s, key::kEncoderNoiseRad, numberText(noise));
   s += "velocity_noise_rad_s: " + numberText(c.velocity_noise_rad_s) + "\n";
   s += "foot_force_noise_N: " + numberText(c.foot_force_noise_N) + "\n";
-  s += "foot_radius_m: " + numberText(robot.foot_radius_m) + "\n";
+  keyLine(s, key::kFootRadiusM, numberText(robot.foot_radius_m));
   return s;
 }
 
@@ -153,8 +165,8 @@ std::string groundTruthSensorYaml(const sim::Generator& gen) {
   s += "# walk-vio generated ground truth\n";
   s += "sensor_type: visual-inertial\n";
   s += "comment: exact body (= imu0) pose in the world (z up), velocity, and the true IMU biases\n";
-  s += matrixYaml("T_BS", Se3::identity());
-  s += "rate_hz: " + numberText(gen.config().sensors.ground_truth.rate_hz) + "\n";
+  s += matrixYaml(key::kTBS, Se3::identity());
+  keyLine(s, key::kRateHz, numberText(gen.config().sensors.ground_truth.rate_hz));
   return s;
 }
 

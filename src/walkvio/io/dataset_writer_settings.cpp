@@ -5,6 +5,7 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
 #include "walkvio/io/sim_config_yaml.hpp"
+#include "walkvio/io/yaml_reader.hpp"
 
 namespace walkvio::io {
 namespace {
@@ -173,11 +174,7 @@ std::string bodyYaml(const sim::Generator& gen, const std::vector<SourceFile>& s
     for (const SourceFile& f : sources) {
       YAML::Node entry;
       entry["file"] = f.path;
-      try {
-        entry["content"] = YAML::LoadFile(f.path);
-      } catch (const YAML::Exception& e) {
-        throw ParseError(f.path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-      }
+      entry["content"] = YamlNode::loadFile(f.path).yaml();
       src[f.role] = entry;
     }
     root["sources"] = src;

@@ -1,7 +1,5 @@
 #include "walkvio/io/leg_data.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,9 +9,10 @@
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/io/sensor_yaml_keys.hpp"
 #include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
-#include "walkvio/io/yaml_key.hpp"
+#include "walkvio/io/yaml_reader.hpp"
 
 namespace walkvio::io {
 
@@ -26,30 +25,6 @@ constexpr std::size_t kHeaderLine = 1;  // readHeaderComment reads the first lin
 
 // ---- sensor.yaml -------------------------------------------------------------------------------
 
-double yamlNumber(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node.IsScalar()) throw ConfigError(file, key, "expected a number");
-  try {
-    return node.as<double>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(file, key, "expected a number, got '" + node.as<std::string>() + "'");
-  }
-}
-
-std::string yamlString(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node.IsScalar()) throw ConfigError(file, key, "expected a string");
-  return node.as<std::string>();
-}
-
-std::vector<std::string> yamlStrings(const YAML::Node& node, const std::string& file,
-                                     const std::string& key) {
-  if (!node.IsSequence()) throw ConfigError(file, key, "expected a list of names");
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    out.push_back(yamlString(node[i], file, key + "[" + std::to_string(i) + "]"));
-  }
-  return out;
-}
-
 int legIndex(const std::string& name) {
   const auto& names = legNames();
   const auto it = std::find(names.begin(), names.end(), name);
@@ -58,29 +33,26 @@ int legIndex(const std::string& name) {
 
 /// `legs:` either maps project legs to the dataset's names ({LF: {source: FL}} or {LF: FL}) or
 /// lists the dataset's names in LF RF LH RH order.
-std::array<std::string, kNumLegs> readLegColumns(const YAML::Node& node, const std::string& file) {
+std::array<std::string, kNumLegs> readLegColumns(const YamlNode& node) {
   std::array<std::string, kNumLegs> columns = legNames();
-  if (node.IsSequence()) {
-    const std::vector<std::string> names = yamlStrings(node, file, "legs");
+  if (node.isSequence()) {
+    const auto names = node.as<std::vector<std::string>>();
     if (names.size() != static_cast<std::size_t>(kNumLegs)) {
-      throw ConfigError(file, "legs", "expected 4 leg names (LF RF LH RH order)");
+      node.fail("expected 4 leg names (LF RF LH RH order)");
     }
     std::copy(names.begin(), names.end(), columns.begin());
     return columns;
   }
-  if (!node.IsMap()) throw ConfigError(file, "legs", "expected a map or a list of 4 names");
-  for (const auto& entry : node) {
-    const std::string leg = yamlKeyName(entry.first, file, "legs");
+  if (!node.isMap()) node.fail("expected a map or a list of 4 names");
+  for (const auto& [leg, value] : node.entries()) {
     const int l = legIndex(leg);
-    if (l < 0) throw ConfigError(file, "legs." + leg, "unknown leg (expected LF, RF, LH, RH)");
-    const YAML::Node value = entry.second;
-    if (value.IsScalar()) {
-      columns[static_cast<std::size_t>(l)] = yamlString(value, file, "legs." + leg);
-    } else if (value.IsMap() && value["source"]) {
-      columns[static_cast<std::size_t>(l)] =
-          yamlString(value["source"], file, "legs." + leg + ".source");
-    } else if (!value.IsMap()) {
-      throw ConfigError(file, "legs." + leg, "expected a name or a map with `source`");
+    if (l < 0) value.fail("unknown leg (expected LF, RF, LH, RH)");
+    if (value.isScalar()) {
+      columns[static_cast<std::size_t>(l)] = value.as<std::string>();
+    } else if (value.isMap() && value.has("source")) {
+      columns[static_cast<std::size_t>(l)] = value.get<std::string>("source");
+    } else if (!value.isMap()) {
+      value.fail("expected a name or a map with `source`");
     }
   }
   return columns;
@@ -89,26 +61,16 @@ std::array<std::string, kNumLegs> readLegColumns(const YAML::Node& node, const s
 LegSensorInfo readSensorYaml(const std::string& file) {
   LegSensorInfo info;
   if (!fs::exists(file)) return info;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ParseError(file, "cannot open the file");
-  } catch (const YAML::ParserException& e) {
-    throw ParseError(file, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
-  if (root.IsNull()) return info;
-  if (!root.IsMap()) throw ParseError(file, "expected a YAML map");
-  if (root["robot_model"]) info.robot_model = yamlString(root["robot_model"], file, "robot_model");
-  if (root["joint_names"]) info.joint_names = yamlStrings(root["joint_names"], file, "joint_names");
-  if (root["rate_hz"]) info.rate_hz = yamlNumber(root["rate_hz"], file, "rate_hz");
-  if (root["encoder_noise_rad"]) {
-    info.encoder_noise_rad = yamlNumber(root["encoder_noise_rad"], file, "encoder_noise_rad");
-  }
-  if (root["foot_radius_m"]) {
-    info.foot_radius_m = yamlNumber(root["foot_radius_m"], file, "foot_radius_m");
-  }
-  if (root["legs"]) info.leg_columns = readLegColumns(root["legs"], file);
+  const YamlNode root = YamlNode::loadFile(file);
+  if (root.isNull()) return info;
+  if (!root.isMap()) throw ParseError(file, "expected a YAML map");
+  root.read(sensor_yaml::kRobotModel, info.robot_model);
+  root.read(sensor_yaml::kJointNames, info.joint_names);
+  root.read(sensor_yaml::kRateHz, info.rate_hz);
+  root.read(sensor_yaml::kEncoderNoiseRad, info.encoder_noise_rad);
+  root.read(sensor_yaml::kFootRadiusM, info.foot_radius_m);
+  const YamlNode legs = root.child(sensor_yaml::kLegs);
+  if (!legs.absentOrUnknown("LF RF LH RH")) info.leg_columns = readLegColumns(legs);
   return info;
 }
 

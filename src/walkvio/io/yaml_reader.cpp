@@ -140,6 +140,13 @@ void YamlNode::requireValue() const {
   if (isNull()) fail("the value is unknown (null), but this key is required");
 }
 
+bool YamlNode::absentOrUnknown(const std::string& fallback_text) const {
+  if (!present()) return true;
+  if (!isNull()) return false;
+  warnUnknown(fallback_text);
+  return true;
+}
+
 void YamlNode::warnUnknown(const std::string& fallback) const {
   log::warn("{}:{}: key '{}' is null (unknown); using the default{}", file_, line(), key(),
             fallback.empty() ? "" : " " + fallback);

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -67,6 +68,8 @@ class YamlNode {
 
   // ---- structure --------------------------------------------------------------------------
 
+  /// Throws for an absent node ("missing key") or a null one ("the value is unknown").
+  void requireValue() const;
   /// Throws unless this is a map ("expected a map").
   const YamlNode& requireMap() const;
   /// Throws unless this is a sequence (`what` defaults to "expected a list").
@@ -113,6 +116,12 @@ class YamlNode {
   /// with a warning when null. Returns true when a value was read.
   template <typename T>
   bool read(const std::string& name, T& value) const;
+  /// As read(name, T&) for a value whose default is "not given" (stays empty when absent/null).
+  template <typename T>
+  bool read(const std::string& name, std::optional<T>& value) const;
+  /// For an optional value read by hand: true when this node is absent, and when it is null
+  /// (then with the "unknown: default used" warning, `fallback_text` naming the default).
+  bool absentOrUnknown(const std::string& fallback_text = "") const;
 
   /// A {rows: R, cols: C, data: [R*C numbers, row major]} map (EuRoC T_BS, OpenCV's
   /// !!opencv-matrix). Other keys are not checked here (callers use allowOnly).
@@ -126,8 +135,6 @@ class YamlNode {
   std::string childKey(const std::string& name) const {
     return key_.empty() ? name : key_ + "." + name;
   }
-  /// Throws for an absent or null node (a required value).
-  void requireValue() const;
   /// Logs the warning for a null optional value; `fallback` is the default's text (may be "").
   void warnUnknown(const std::string& fallback) const;
 
@@ -239,11 +246,15 @@ T YamlNode::as() const {
 template <typename T>
 bool YamlNode::read(const std::string& name, T& value) const {
   const YamlNode n = child(name);
-  if (!n.present()) return false;
-  if (n.isNull()) {
-    n.warnUnknown(yamlDefaultText(value));
-    return false;
-  }
+  if (n.absentOrUnknown(yamlDefaultText(value))) return false;
+  value = n.as<T>();
+  return true;
+}
+
+template <typename T>
+bool YamlNode::read(const std::string& name, std::optional<T>& value) const {
+  const YamlNode n = child(name);
+  if (n.absentOrUnknown(value ? yamlDefaultText(*value) : "(none)")) return false;
   value = n.as<T>();
   return true;
 }

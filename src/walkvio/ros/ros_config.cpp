@@ -4,15 +4,17 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <utility>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/io/yaml_reader.hpp"
 
 namespace walkvio::ros {
 
 namespace fs = std::filesystem;
+
+using io::YamlNode;
 
 namespace {
 
@@ -24,54 +26,37 @@ constexpr std::pair<const char*, std::string RosTopics::*> kTopicKeys[] = {
     {"foot_forces", &RosTopics::foot_forces}, {"contacts", &RosTopics::contacts},
     {"ground_truth", &RosTopics::ground_truth}};
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+/// A topic, frame or folder name; null (`~`) is the empty name.
+std::string name(const YamlNode& node) {
+  return node.isNull() ? "" : node.as<std::string>();
+}
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(file_, key, what);
+/// A name or a non-negative index; a quoted number ("0") is a name.
+EntryRef entry(const YamlNode& node) {
+  if (!node.isScalar()) node.fail("expected a name or an index");
+  EntryRef ref;
+  int index = 0;
+  if (node.yaml().Tag() != "!" && YAML::convert<int>::decode(node.yaml(), index)) {
+    if (index < 0) node.fail("negative index");
+    ref.index = index;
+  } else {
+    ref.name = node.as<std::string>();
   }
+  return ref;
+}
 
-  void allowOnly(const YAML::Node& map, const std::string& prefix,
-                 const std::set<std::string>& keys) const {
-    if (!map.IsMap()) fail(prefix.empty() ? "<root>" : prefix, "expected a map");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (keys.count(key) == 0) fail(prefix.empty() ? key : prefix + "." + key, "unknown key");
-    }
-  }
+std::vector<EntryRef> entries(const YamlNode& node) {
+  node.requireSequence("expected a list of names or indices");
+  std::vector<EntryRef> out;
+  for (const YamlNode& e : node.elements()) out.push_back(entry(e));
+  return out;
+}
 
-  std::string string(const YAML::Node& node, const std::string& key) const {
-    if (node.IsNull()) return "";
-    if (!node.IsScalar()) fail(key, "expected a string");
-    return node.as<std::string>();
-  }
-
-  EntryRef entry(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a name or an index");
-    EntryRef ref;
-    int index = 0;
-    if (node.Tag() != "!" && YAML::convert<int>::decode(node, index)) {
-      if (index < 0) fail(key, "negative index");
-      ref.index = index;
-    } else {
-      ref.name = node.as<std::string>();
-    }
-    return ref;
-  }
-
-  std::vector<EntryRef> entries(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) fail(key, "expected a list of names or indices");
-    std::vector<EntryRef> out;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      out.push_back(entry(node[i], key + "[" + std::to_string(i) + "]"));
-    }
-    return out;
-  }
-
- private:
-  std::string file_;
-};
+/// `node` must be a map with only `keys`.
+void allowOnly(const YamlNode& node, const std::vector<std::string>& keys) {
+  node.requireMap();
+  node.allowOnly(keys);
+}
 
 YAML::Node entryNode(const EntryRef& e) {
   return e.index >= 0 ? YAML::Node(e.index) : YAML::Node(e.name);
@@ -91,73 +76,64 @@ RosConfig defaultRosConfig() {
 }
 
 RosConfig loadRosConfig(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ParseError(path, "cannot open the file");
-  } catch (const YAML::ParserException& e) {
-    throw ParseError(path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
-  }
-  const Reader r(path);
+  const YamlNode root = io::YamlNode::loadFile(path);
   RosConfig cfg = defaultRosConfig();
   cfg.path = path;
-  if (root.IsNull()) return cfg;
-  r.allowOnly(root, "",
-              {"topics", "joints", "foot_forces", "contacts", "calibration", "T_body_cam0",
-               "T_body_cam1", "robot", "frames"});
-  if (const YAML::Node t = root["topics"]) {
-    std::set<std::string> topic_keys;
-    for (const auto& entry : kTopicKeys) topic_keys.insert(entry.first);
-    r.allowOnly(t, "topics", topic_keys);
+  if (root.isNull()) return cfg;
+  allowOnly(root, {"topics", "joints", "foot_forces", "contacts", "calibration", "T_body_cam0",
+                   "T_body_cam1", "robot", "frames"});
+  if (const YamlNode t = root.child("topics"); t.present()) {
+    std::vector<std::string> topic_keys;
+    for (const auto& entry : kTopicKeys) topic_keys.emplace_back(entry.first);
+    allowOnly(t, topic_keys);
     for (const auto& [key, field] : kTopicKeys) {
-      if (t[key]) cfg.topics.*field = r.string(t[key], std::string("topics.") + key);
+      if (t.has(key)) cfg.topics.*field = name(t.child(key));
     }
   }
-  if (const YAML::Node j = root["joints"]) {
-    r.allowOnly(j, "joints", {"names"});
-    if (j["names"]) cfg.joint_names = r.entries(j["names"], "joints.names");
+  if (const YamlNode j = root.child("joints"); j.present()) {
+    allowOnly(j, {"names"});
+    if (j.has("names")) cfg.joint_names = entries(j.child("names"));
   }
   for (const char* group : {"foot_forces", "contacts"}) {
-    const YAML::Node g = root[group];
-    if (!g) continue;
-    r.allowOnly(g, group, {"LF", "RF", "LH", "RH"});
+    const YamlNode g = root.child(group);
+    if (!g.present()) continue;
+    allowOnly(g, {"LF", "RF", "LH", "RH"});
     for (int l = 0; l < kNumLegs; ++l) {
       const std::string& leg = legNames()[static_cast<std::size_t>(l)];
-      if (!g[leg]) r.fail(std::string(group) + "." + leg, "missing key (all four legs or none)");
-      const std::string key = std::string(group) + "." + leg;
+      if (!g.has(leg)) g.failKey(leg, "missing key (all four legs or none)");
+      const YamlNode value = g.child(leg);
       if (std::string(group) == "contacts") {
-        cfg.contacts[static_cast<std::size_t>(l)] = r.entry(g[leg], key);
+        cfg.contacts[static_cast<std::size_t>(l)] = entry(value);
       } else {
-        auto e = r.entries(g[leg], key);
-        if (e.size() != 1 && e.size() != 3) r.fail(key, "expected [fx, fy, fz] or [f]");
+        auto e = entries(value);
+        if (e.size() != 1 && e.size() != 3) value.fail("expected [fx, fy, fz] or [f]");
         cfg.foot_forces[static_cast<std::size_t>(l)] = std::move(e);
       }
     }
   }
   const fs::path folder = fs::absolute(fs::path(path)).parent_path();
-  if (root["calibration"]) {
-    const std::string dir = r.string(root["calibration"], "calibration");
+  if (root.has("calibration")) {
+    const std::string dir = name(root.child("calibration"));
     if (!dir.empty()) {
       cfg.calibration_dir = fs::path(dir).is_absolute() ? dir : (folder / dir).lexically_normal().string();
       if (!fs::is_directory(cfg.calibration_dir)) {
-        r.fail("calibration", "no folder " + cfg.calibration_dir);
+        root.child("calibration").fail("no folder " + cfg.calibration_dir);
       }
     }
   }
   cfg.T_body_cam0 = io::readBodyTransform(path, "T_body_cam0");
   cfg.T_body_cam1 = io::readBodyTransform(path, "T_body_cam1");
-  if (root["robot"]) {
-    cfg.robot = r.string(root["robot"], "robot");
+  if (root.has("robot")) {
+    cfg.robot = name(root.child("robot"));
     if (cfg.robot.find('/') != std::string::npos || fs::path(cfg.robot).extension() == ".yaml") {
       if (fs::path(cfg.robot).is_relative()) cfg.robot = (folder / cfg.robot).lexically_normal().string();
     }
   }
-  if (const YAML::Node f = root["frames"]) {
-    r.allowOnly(f, "frames", {"world", "body"});
-    if (f["world"]) cfg.world_frame = r.string(f["world"], "frames.world");
-    if (f["body"]) cfg.body_frame = r.string(f["body"], "frames.body");
-    if (cfg.world_frame.empty() || cfg.body_frame.empty()) r.fail("frames", "empty frame id");
+  if (const YamlNode f = root.child("frames"); f.present()) {
+    allowOnly(f, {"world", "body"});
+    if (f.has("world")) cfg.world_frame = name(f.child("world"));
+    if (f.has("body")) cfg.body_frame = name(f.child("body"));
+    if (cfg.world_frame.empty() || cfg.body_frame.empty()) f.fail("empty frame id");
   }
   return cfg;
 }
