@@ -45,7 +45,7 @@ endif()
 if(WALKVIO_SANITIZE AND WALKVIO_BUILD_TESTS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 warns "may be used uninitialized" inside libstdc++'s <regex> once it is instrumented:
   # a false positive of the sanitizer build, in the one file that uses <regex>.
-  set_source_files_properties(tests/sim/test_motion_profile_yaml.cpp DIRECTORY tests/sim
+  set_source_files_properties(tests/io/test_motion_profile_yaml.cpp DIRECTORY tests/io
     PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 if(WALKVIO_FUZZ)

@@ -5,8 +5,8 @@ walkvio_add_test(test_legs
 target_include_directories(test_legs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 if(TARGET walkvio_io)
-  walkvio_add_test(test_robot_config_yaml
-    SOURCES test_robot_config_yaml.cpp
+  walkvio_add_test(test_shipped_robot_configs
+    SOURCES test_shipped_robot_configs.cpp
     DEPS walkvio::legs walkvio::io)
-  target_include_directories(test_robot_config_yaml PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(test_shipped_robot_configs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()

@@ -9,12 +9,11 @@ walkvio_add_test(test_sim
     test_motion_body.cpp
     test_motion_gait.cpp
     test_motion_path.cpp
-    test_motion_profile_yaml.cpp
   DEPS walkvio::sim walkvio::io)
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 walkvio_add_test(test_sim_sensors
-  SOURCES test_sensors.cpp test_sensors_yaml.cpp
+  SOURCES test_sensors.cpp
   DEPS walkvio::sim walkvio::io)
 
 walkvio_add_test(test_sim_generator

@@ -11,10 +11,10 @@ if(TARGET walkvio_sim)
     DEPS walkvio::vision walkvio::sim)
 endif()
 
-# Calibration and image-list readers (io) and tracking on the real EuRoC excerpt.
+# Tracking on the real EuRoC excerpt (read through io; the readers are tested in tests/io).
 if(TARGET walkvio_io)
   walkvio_add_test(test_vision_io
-    SOURCES test_camera_yaml.cpp test_euroc_images.cpp test_tracker_euroc.cpp
+    SOURCES test_tracker_euroc.cpp
     DEPS walkvio::io walkvio::vision opencv_imgcodecs)
   target_include_directories(test_vision_io PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "support/fixtures.hpp"
-#include "test_motion_support.hpp"
+#include "sim/test_motion_support.hpp"
 #include "walkvio/core/errors.hpp"
 
 namespace walkvio::sim {
