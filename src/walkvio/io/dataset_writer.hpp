@@ -1,5 +1,5 @@
 #pragma once
-// Writes a generated sequence in the dataset layout of design section 5 (EuRoC/ASL + leg0 +
+// Writes a generated sequence in the dataset layout (EuRoC/ASL + leg0 +
 // body.yaml) by consuming the generator's SimStream, so the files hold exactly the measurements
 // the stream gives to an estimator in memory:
 //

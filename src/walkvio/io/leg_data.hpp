@@ -1,5 +1,5 @@
 #pragma once
-// Leg sensor data of a dataset: the files of <seq>/mav0/leg0/ (design section 5).
+// Leg sensor data of a dataset: the files of <seq>/mav0/leg0/.
 //
 //   joint_states.csv  #timestamp [ns],<joint names>[,<name>_vel ...]  [rad], [rad/s]
 //   contacts.csv      #timestamp [ns],LF,RF,LH,RH                      flags 0/1

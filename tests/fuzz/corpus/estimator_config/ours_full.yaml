@@ -65,7 +65,7 @@ legs:                             # leg factors (vio-leg, walk-vio, leg-inertial
   max_sample_gap_s: 0.05          # joint/contact samples farther apart give no factor [s]
   wait_for_data_s: 0.2            # a frame waits this long (IMU time) for late joint data [s]
   frame_rate_hz: 20.0             # leg-inertial: window frames per second
-  adaptive:                       # walk-vio's weight Gamma (design 2.4)
+  adaptive:                       # walk-vio's adaptive weight Gamma
     gamma_form: paper             # paper: Gamma = P Lambda^1/2; principal: Lambda^1/2 P^T
     lambda_ref_px2: 20.0          # Lambda / lambda_ref = 1 gives weight 1 [px^2]
     gamma_min: 1.0                # clamp of sqrt(Lambda / lambda_ref): legs never weaker than vio-leg

@@ -1,4 +1,4 @@
-# Small walking motion: a trot as the Champ controller walks it (design section 8). Champ holds a
+# Small walking motion: a trot as the Champ controller walks it. Champ holds a
 # constant body pose command, so the body barely wobbles and the gait timing never varies.
 # Keys: src/walkvio/io/motion_profile_yaml.hpp; equations: src/walkvio/sim/motion_profile.hpp.
 name: small
