@@ -13,8 +13,16 @@ walkvio_add_library(estimator
     feature_manager.cpp
     initialization.cpp
     window_solver.cpp
+    sliding_window.cpp
+    frame_prediction.cpp
+    window_initialization.cpp
+    reprojection_terms.cpp
+    leg_terms.cpp
+    window_problem.cpp
+    failure_handling.cpp
+    window_marginalization.cpp
+    imu_propagation.cpp
     estimator.cpp
-    estimator_legs.cpp
     vio_pipeline.cpp
   PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision walkvio::legs Ceres::ceres
   PRIVATE_DEPS ${OpenCV_LIBS})

@@ -1,5 +1,5 @@
 #pragma once
-// The walking-motion-adaptive leg weight (design 2.4; the paper's contribution).
+// The walking-motion-adaptive leg weight (the paper's contribution).
 //
 // d_k = mean left-image pixel motion of frame k (from k-1), for the N frames of the window.
 // Image covariance (sums, as the paper): c_ab = sum_k (d_a,k - mean d_a)(d_b,k - mean d_b).

@@ -1,7 +1,11 @@
 #pragma once
-// The sliding-window stereo-inertial estimator (design 2.1; the paper's VINS-Fusion baseline).
-// Orchestration only: the math lives in factors/, the window bookkeeping in FeatureManager and
-// WindowState, initialization in initialization.hpp.
+// The sliding-window stereo-inertial estimator (the paper's VINS-Fusion baseline with the leg
+// kinematic factor and its weight). Orchestration only: the window's slots, landmarks and prior
+// in SlidingWindow (sliding_window.hpp), the frame prediction from the IMU in
+// frame_prediction.hpp, initialization in window_initialization.hpp, one solve in WindowProblem
+// (window_problem.hpp), the leg data and terms in LegTerms (leg_terms.hpp), failures in
+// FailureMonitor (failure_handling.hpp), marginalization in window_marginalization.hpp and the
+// IMU-rate output in ImuRatePropagator (imu_propagation.hpp); the math lives in factors/.
 //
 // Feed IMU samples and tracked frames in time order. A frame is processed once the IMU covers
 // its stamp (+ td); results arrive through the callback given to setFrameCallback, in order.
@@ -22,23 +26,20 @@
 
 #include "walkvio/core/types.hpp"
 #include "walkvio/estimator/estimator_options.hpp"
+#include "walkvio/estimator/estimator_state.hpp"
+#include "walkvio/estimator/failure_handling.hpp"
 #include "walkvio/estimator/factors/leg_factor.hpp"
 #include "walkvio/estimator/factors/marginalization.hpp"
 #include "walkvio/estimator/feature_manager.hpp"
+#include "walkvio/estimator/imu_propagation.hpp"
+#include "walkvio/estimator/leg_terms.hpp"
+#include "walkvio/estimator/sliding_window.hpp"
 #include "walkvio/estimator/window_state.hpp"
 #include "walkvio/legs/joint_smoothing.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
 #include "walkvio/vision/frame_features.hpp"
 
 namespace walkvio::estimator {
-
-struct EstimatorState {
-  TimeNs t_ns = 0;
-  Se3 T_world_body;
-  Eigen::Vector3d v_world_body = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
-  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
-};
 
 /// kLegInertial: initialized, vision lost (no usable features for FailureOptions::lost_frames
 /// frames), tracking on IMU and legs until features return.
@@ -103,9 +104,9 @@ class Estimator {
   std::vector<EstimatorState> windowStates() const;
   int resetCount() const { return reset_count_; }
   /// Current camera-IMU time offset td [s] (estimated with options.estimate_td).
-  double timeOffsetS() const { return window_.td[0]; }
+  double timeOffsetS() const { return window_.frames.td[0]; }
   /// Current T_body_cam of camera 0 or 1 (estimated with options.estimate_extrinsics).
-  Se3 T_body_cam(int camera) const { return window_.T_body_cam_of(camera); }
+  Se3 T_body_cam(int camera) const { return window_.frames.T_body_cam_of(camera); }
   const EstimatorOptions& options() const { return options_; }
 
  private:
@@ -114,63 +115,24 @@ class Estimator {
   /// Logs "frame at <t> ns <what>" and hands the frame's result (no state) to the callback.
   void reportNotProcessed(TimeNs t_ns, const std::string& what);
   FrameResult processFrame(const vision::FrameFeatures& frame, TimeNs t_img);
-  /// Integrates the IMU from the newest slot's stamp to t_img into slot `newest_ + (slot copy)`.
-  bool integrateTo(TimeNs t_img);
+  /// Puts the frame into a new window slot (predicted from the IMU), with its feet and features;
+  /// false (result.message set) when the IMU does not cover it.
+  bool addWindowFrame(const vision::FrameFeatures& frame, TimeNs t_img, FrameResult& result);
+  /// Without cameras: the first frame starts tracking at once.
+  FrameResult startWithoutVision(FrameResult& result);
+  /// Grows the initialization window; initializes once it is full.
+  FrameResult initializationStep(const vision::FrameFeatures& frame, TimeNs t_img,
+                                 FrameResult& result);
+  /// Solve, failure check, outliers, marginalization of an initialized window.
+  FrameResult trackingStep(FrameResult& result);
   void initializeFirstFrame(TimeNs t_img);
-  bool initializeWithPnP();
-  void finishInitialization();
   /// Starts the initialization window anew at this frame (slot 0).
   void restartInitialization(const vision::FrameFeatures& frame, TimeNs t_img);
-  /// The window's mean specific force is within max_init_accel_deviation of g (no IMU glitch).
-  bool plausibleSpecificForce() const;
+  /// One solve of the window (window_problem.hpp); false when the start was not usable.
   bool optimize(FrameResult& result);
   void marginalizeAndSlide(bool keyframe);
-  /// A Marginalizer that knows the window's pose blocks and its constant blocks.
-  Marginalizer windowMarginalizer() const;
-  void marginalizeOldest();
-  void marginalizeSecondNewest();
-  void slideOldest();
-  void slideSecondNewest();
-  std::optional<std::string> detectFailure(const EstimatorState& previous);
   void resetWindow(const std::string& reason);
-  /// Keeps the output states of the last restart_lookback_s + 1 s for restartState.
-  void rememberState(const EstimatorState& state);
-  /// Where to restart after a failure caught at `previous` (FailureOptions::restart_lookback_s).
-  EstimatorState restartState(const EstimatorState& previous);
-  void rejectOutliers();
-  /// Reprojection error [px] of each observation (anchor left excluded); nullopt: behind camera.
-  std::vector<std::optional<double>> reprojectionErrorsPx(const FeatureTrack& track) const;
-  /// Every observation of the track projects in front of its camera at the current states.
-  bool projectsInAllViews(const FeatureTrack& track) const;
-  void holdGauge(const NavState& oldest_before);
-  CameraPoses cameraPoses() const;
-  EstimatorState stateOf(int slot) const;
   void updatePropagation();
-  std::unique_ptr<ceres::CostFunction> makeBiasPrior() const;
-  /// Leg factors can carry the window (legs enabled, kinematics and joint data given).
-  bool legFactorsAvailable() const;
-  /// Frames wait for joint data that the IMU has already passed (up to wait_for_data_s).
-  bool waitingForLegData(TimeNs t_img) const;
-  /// Joint positions at t: the local quadratic fit of legs.joint_smoothing_s where the samples
-  /// allow it, else Hermite with velocities where given, else linear; nullopt if the samples do
-  /// not bracket t within max_sample_gap_s.
-  std::optional<legs::SmoothedJoints> jointsAt(TimeNs t_ns) const;
-  /// The foot was in contact during the whole of [t_a, t_b] (zero-order hold of the samples).
-  bool inContactOver(int leg, TimeNs t_a, TimeNs t_b) const;
-  FootFrame footFrameAt(TimeNs t_img, std::optional<TimeNs> t_previous) const;
-  void pruneLegData();
-  struct LegTerm {
-    LegFootPair pair;  ///< the LegFactor's measurement and weight L Gamma
-    Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();  ///< L, without Gamma
-    int leg = 0;
-    int slot_j = 0;
-    std::shared_ptr<ceres::LossFunction> loss;  ///< leg_loss_ when made; null without a loss
-  };
-  /// Leg factors between slots j-1 and j, weighted at the current states (after updateLegWeight).
-  std::vector<LegTerm> legFactors(int j) const;
-  /// chi^2 = |L r_L|^2 of the term at the current states (the slip gate's statistic).
-  double legChi2(const LegTerm& term) const;
-  void updateLegWeight();
 
   EstimatorOptions options_;
   std::function<void(const FrameResult&)> frame_callback_;
@@ -178,40 +140,19 @@ class Estimator {
 
   std::deque<ImuSample> imu_;  ///< samples not yet older than the newest frame
   std::deque<vision::FrameFeatures> frame_queue_;
-  WindowState window_;
+  SlidingWindow window_;
   FeatureManager features_;
-  int newest_ = -1;  ///< slot of the newest frame; -1: empty window
+  LegTerms legs_;
+  FailureMonitor failure_;
+  ImuRatePropagator propagation_;
   bool initialized_ = false;
   int reset_count_ = 0;
-  int lost_frames_ = 0;
-  std::optional<TimeNs> vision_lost_since_;  ///< set: in the leg-inertial fall-back (kLegInertial)
-  int unusable_images_ = 0;                  ///< consecutive frames whose image was refused
+  int unusable_images_ = 0;  ///< consecutive frames whose image was refused
   std::optional<TimeNs> unusable_since_;
-  std::deque<EstimatorState> recent_states_;      ///< output states, newest last (rememberState)
-  std::optional<EstimatorState> restart_anchor_;  ///< the state the last reset restarted from
-  std::optional<EstimatorState> restart_from_;    ///< last good state after a reset
-  Eigen::Vector3d bias_prior_accel_ = Eigen::Vector3d::Zero();  ///< biases the first window is
-  Eigen::Vector3d bias_prior_gyro_ = Eigen::Vector3d::Zero();   ///< held to (before any prior)
 
-  std::vector<std::array<double, 1>> inverse_depth_;  ///< blocks of the last optimization
-  std::vector<std::uint64_t> inverse_depth_ids_;
-  std::shared_ptr<const MarginalizationPrior> prior_;
-  std::vector<double*> prior_blocks_;  ///< current addresses of the prior's blocks
   std::unique_ptr<ceres::LossFunction> reprojection_loss_;
   imu::ImuNoise preintegration_noise_;  ///< options_.imu_noise, inflated
   PoseManifold pose_manifold_;
-
-  std::shared_ptr<const legs::LegKinematics> kinematics_;
-  std::deque<JointState> joints_;
-  std::deque<ContactState> contacts_;
-  AdaptiveWeight leg_weight_;  ///< Gamma of the current window (identity unless adaptive)
-  /// The leg factors' Gamma (leg_weight_'s, or the fixed weight) and their loss, whose scale is
-  /// loss_scale times weightGain(Gamma) (robust_loss.hpp); both set by updateLegWeight.
-  Eigen::Matrix3d leg_gamma_ = Eigen::Matrix3d::Identity();
-  std::shared_ptr<ceres::LossFunction> leg_loss_;
-
-  std::optional<EstimatorState> propagated_;  ///< IMU-rate state
-  std::optional<ImuSample> last_propagated_sample_;
 };
 
 }  // namespace walkvio::estimator

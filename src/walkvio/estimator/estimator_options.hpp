@@ -1,5 +1,5 @@
 #pragma once
-// Options of the sliding-window estimator (design 2.1), with the defaults used on the generated
+// Options of the sliding-window estimator, with the defaults used on the generated
 // datasets. VINS-Fusion's names are given where the option has one.
 
 #include <Eigen/Core>
@@ -48,7 +48,7 @@ struct FailureOptions {
   int min_tracked_features = 4;  ///< fewer in the newest frame for `lost_frames` frames: lost
   int lost_frames = 10;
   /// Vision lost with leg factors available: go on with IMU and legs (status leg_inertial) and
-  /// re-attach vision when features return, instead of resetting (issue 11). Without legs, or
+  /// re-attach vision when features return, instead of resetting. Without legs, or
   /// false, lost vision is a failure that resets the window.
   bool leg_fallback = true;
   /// A reset restarts from the state output this long before the failure: the newest states are
@@ -61,7 +61,7 @@ struct FailureOptions {
 
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
-/// Leg kinematic factors (design 2.2, 2.3) and their weight (2.4).
+/// Leg kinematic factors and their weight.
 struct LegOptions {
   bool enabled = false;   ///< leg factors between consecutive window frames
   bool adaptive = false;  ///< weight by the walking-motion Gamma (walk-vio); else `weight`

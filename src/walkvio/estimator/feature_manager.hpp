@@ -41,7 +41,7 @@ struct CameraPoses {
 class FeatureManager {
  public:
   /// Adds the observations of window frame `frame` and tells whether it is a keyframe
-  /// (design 2.1: parallax between the two previous frames, or weak tracking).
+  /// (parallax between the two previous frames, or weak tracking).
   bool addFrame(int frame, const vision::FrameFeatures& features, double td_s, double focal_px,
                 double min_parallax_px, int min_tracked, int min_long_tracks);
 

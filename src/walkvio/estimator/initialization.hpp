@@ -1,5 +1,5 @@
 #pragma once
-// Stereo-inertial initialization (design 2.1): gravity from the mean accelerometer reading, window
+// Stereo-inertial initialization: gravity from the mean accelerometer reading, window
 // poses by PnP on stereo-triangulated points, the gyroscope bias from the preintegrated rotations.
 
 #include <Eigen/Core>

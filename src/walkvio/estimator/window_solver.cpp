@@ -250,44 +250,66 @@ bool WindowSolver::totalCost(double* cost) const {
   return true;
 }
 
-bool WindowSolver::evaluate(bool linearize, double* cost) {
-  *cost = 0.0;
-  if (linearize) {
-    H_.setZero(num_state_, num_state_);
-    g_.setZero(num_state_ + num_landmarks_);
-    landmarks_.resize(static_cast<std::size_t>(num_landmarks_));
-    for (Landmark& l : landmarks_) {
-      l.h = 0.0;
-      l.g = 0.0;
-      l.couplings.clear();
-    }
-    // dx_ambient / d tangent of every manifold block at the linearization point.
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-      const Block& block = blocks_[b];
-      if (block.manifold == nullptr || block.constant) continue;
-      block.manifold->PlusJacobian(block.x, plus_jacobians_.data() + plus_offset_[b]);
+void WindowSolver::resetLinearization() {
+  H_.setZero(num_state_, num_state_);
+  g_.setZero(num_state_ + num_landmarks_);
+  landmarks_.resize(static_cast<std::size_t>(num_landmarks_));
+  for (Landmark& l : landmarks_) {
+    l.h = 0.0;
+    l.g = 0.0;
+    l.couplings.clear();
+  }
+  // dx_ambient / d tangent of every manifold block at the linearization point.
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const Block& block = blocks_[b];
+    if (block.manifold == nullptr || block.constant) continue;
+    block.manifold->PlusJacobian(block.x, plus_jacobians_.data() + plus_offset_[b]);
+  }
+}
+
+double** WindowSolver::jacobianPointers(const Residual& res, int m) {
+  std::size_t need = 0;
+  for (const int b : res.blocks) {
+    need += static_cast<std::size_t>(m * blocks_[static_cast<std::size_t>(b)].ambient);
+  }
+  if (jacobian_buffer_.size() < need) jacobian_buffer_.resize(need);
+  jacobian_ptrs_.resize(res.blocks.size());
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < res.blocks.size(); ++k) {
+    const Block& block = blocks_[static_cast<std::size_t>(res.blocks[k])];
+    jacobian_ptrs_[k] = block.constant ? nullptr : jacobian_buffer_.data() + at;
+    at += static_cast<std::size_t>(m * block.ambient);
+  }
+  return jacobian_ptrs_.data();
+}
+
+void WindowSolver::scaleSystem() {
+  scale_.resize(num_state_ + num_landmarks_);
+  for (int i = 0; i < num_state_; ++i) scale_[i] = 1.0 / (1.0 + std::sqrt(H_(i, i)));
+  for (int l = 0; l < num_landmarks_; ++l) {
+    scale_[num_state_ + l] = 1.0 / (1.0 + std::sqrt(landmarks_[static_cast<std::size_t>(l)].h));
+  }
+  const auto s_state = scale_.head(num_state_);
+  H_ = s_state.asDiagonal() * H_ * s_state.asDiagonal();
+  g_.array() *= scale_.array();
+  for (int l = 0; l < num_landmarks_; ++l) {
+    Landmark& lm = landmarks_[static_cast<std::size_t>(l)];
+    const double sl = scale_[num_state_ + l];
+    lm.h *= sl * sl;
+    for (Coupling& c : lm.couplings) {
+      c.w.head(c.dim).array() *= sl * s_state.segment(c.offset, c.dim).array();
     }
   }
+}
+
+bool WindowSolver::evaluate(bool linearize, double* cost) {
+  *cost = 0.0;
+  if (linearize) resetLinearization();
   for (const Residual& res : residuals_) {
     if (!res.active) continue;
     const int m = res.cost->num_residuals();
     residual_buffer_.resize(static_cast<std::size_t>(m));
-    double** jacobians = nullptr;
-    if (linearize) {
-      std::size_t need = 0;
-      for (const int b : res.blocks) {
-        need += static_cast<std::size_t>(m * blocks_[static_cast<std::size_t>(b)].ambient);
-      }
-      if (jacobian_buffer_.size() < need) jacobian_buffer_.resize(need);
-      jacobian_ptrs_.resize(res.blocks.size());
-      std::size_t at = 0;
-      for (std::size_t k = 0; k < res.blocks.size(); ++k) {
-        const Block& block = blocks_[static_cast<std::size_t>(res.blocks[k])];
-        jacobian_ptrs_[k] = block.constant ? nullptr : jacobian_buffer_.data() + at;
-        at += static_cast<std::size_t>(m * block.ambient);
-      }
-      jacobians = jacobian_ptrs_.data();
-    }
+    double** jacobians = linearize ? jacobianPointers(res, m) : nullptr;
     double c = 0.0;
     if (!evaluateResidual(res, &c, residual_buffer_.data(), jacobians)) return false;
     *cost += c;
@@ -299,52 +321,34 @@ bool WindowSolver::evaluate(bool linearize, double* cost) {
       g_[num_state_ + l] = landmarks_[static_cast<std::size_t>(l)].g;
     H_.triangularView<Eigen::StrictlyLower>() = H_.transpose();
     if (!H_.allFinite() || !g_.allFinite()) return false;
-    // Jacobi scaling of every variable.
-    scale_.resize(num_state_ + num_landmarks_);
-    for (int i = 0; i < num_state_; ++i) scale_[i] = 1.0 / (1.0 + std::sqrt(H_(i, i)));
-    for (int l = 0; l < num_landmarks_; ++l) {
-      scale_[num_state_ + l] = 1.0 / (1.0 + std::sqrt(landmarks_[static_cast<std::size_t>(l)].h));
-    }
-    const auto s_state = scale_.head(num_state_);
-    H_ = s_state.asDiagonal() * H_ * s_state.asDiagonal();
-    g_.array() *= scale_.array();
-    for (int l = 0; l < num_landmarks_; ++l) {
-      Landmark& lm = landmarks_[static_cast<std::size_t>(l)];
-      const double sl = scale_[num_state_ + l];
-      lm.h *= sl * sl;
-      for (Coupling& c : lm.couplings) {
-        c.w.head(c.dim).array() *= sl * s_state.segment(c.offset, c.dim).array();
-      }
-    }
+    scaleSystem();  // Jacobi scaling of every variable
   }
   return true;
 }
 
-void WindowSolver::accumulate(const Residual& res, double* r_raw) {
+void WindowSolver::correctForLoss(const Residual& res, Eigen::Map<Eigen::VectorXd>& r) {
   const int m = res.cost->num_residuals();
-  Eigen::Map<Eigen::VectorXd> r(r_raw, m);
-  // Robust loss: correct the residual and the Jacobians (Gauss-Newton model of rho).
+  double rho[3];
+  const double s = r.squaredNorm();
+  res.loss->Evaluate(s, rho);
+  const Corrector corrector(s, rho);
+  // r is corrected only after the Jacobians, which need the uncorrected one.
   std::size_t at = 0;
-  if (res.loss != nullptr) {
-    double rho[3];
-    const double s = r.squaredNorm();
-    res.loss->Evaluate(s, rho);
-    const Corrector corrector(s, rho);
-    // r is corrected only after the Jacobians, which need the uncorrected one.
-    for (const int b : res.blocks) {
-      const Block& block = blocks_[static_cast<std::size_t>(b)];
-      if (!block.constant) {
-        corrector.correctJacobian(r, RowMap(jacobian_buffer_.data() + at, m, block.ambient));
-      }
-      at += static_cast<std::size_t>(m * block.ambient);
+  for (const int b : res.blocks) {
+    const Block& block = blocks_[static_cast<std::size_t>(b)];
+    if (!block.constant) {
+      corrector.correctJacobian(r, RowMap(jacobian_buffer_.data() + at, m, block.ambient));
     }
-    r *= corrector.residual_scaling;
+    at += static_cast<std::size_t>(m * block.ambient);
   }
-  // Tangent Jacobians of the free blocks.
+  r *= corrector.residual_scaling;
+}
+
+const double* WindowSolver::tangentPieces(const Residual& res, int m) {
   tangent_buffer_.resize(jacobian_buffer_.size());
   pieces_.clear();
   const double* J_landmark = nullptr;
-  at = 0;
+  std::size_t at = 0;
   std::size_t at_t = 0;
   for (const int b : res.blocks) {
     const Block& block = blocks_[static_cast<std::size_t>(b)];
@@ -365,19 +369,27 @@ void WindowSolver::accumulate(const Residual& res, double* r_raw) {
       pieces_.push_back({block.offset, block.tangent, J_tan});
     }
   }
+  return J_landmark;
+}
+
+void WindowSolver::addStatePieces(int m, const double* r) {
   // The upper triangle of H only (offset of the row block <= that of the column block).
   const Eigen::Index stride = H_.outerStride();
   for (std::size_t a = 0; a < pieces_.size(); ++a) {
     const Piece& pa = pieces_[a];
-    addJtv(m, pa.dim, pa.J, r.data(), g_.data() + pa.offset);
+    addJtv(m, pa.dim, pa.J, r, g_.data() + pa.offset);
     for (std::size_t b = a; b < pieces_.size(); ++b) {
       const Piece& lo = pieces_[b].offset < pa.offset ? pieces_[b] : pa;
       const Piece& hi = pieces_[b].offset < pa.offset ? pa : pieces_[b];
       addJtJ(m, lo.dim, hi.dim, lo.J, hi.J, H_.data() + hi.offset * stride + lo.offset, stride);
     }
   }
-  if (J_landmark == nullptr) return;
+}
+
+void WindowSolver::addLandmark(const Residual& res, int m, const double* J_landmark,
+                               const double* r_raw) {
   const Eigen::Map<const Eigen::VectorXd> j(J_landmark, m);
+  const Eigen::Map<const Eigen::VectorXd> r(r_raw, m);
   const int l = blocks_[static_cast<std::size_t>(res.landmark)].offset;
   Landmark& lm = landmarks_[static_cast<std::size_t>(l)];
   lm.h += j.squaredNorm();
@@ -395,6 +407,16 @@ void WindowSolver::accumulate(const Residual& res, double* r_raw) {
     }
     addJtv(m, pa.dim, pa.J, j.data(), it->w.data());
   }
+}
+
+void WindowSolver::accumulate(const Residual& res, double* r_raw) {
+  const int m = res.cost->num_residuals();
+  Eigen::Map<Eigen::VectorXd> r(r_raw, m);
+  // Robust loss: correct the residual and the Jacobians (Gauss-Newton model of rho).
+  if (res.loss != nullptr) correctForLoss(res, r);
+  const double* J_landmark = tangentPieces(res, m);
+  addStatePieces(m, r.data());
+  if (J_landmark != nullptr) addLandmark(res, m, J_landmark, r.data());
 }
 
 bool WindowSolver::solveGaussNewton(double mu, Eigen::VectorXd* y) {
@@ -548,13 +570,8 @@ WindowSolverSummary WindowSolver::solveWithCeres(const WindowSolverOptions& opti
   return summary;
 }
 
-WindowSolverSummary WindowSolver::solve(const WindowSolverOptions& options) {
-  if (options.backend == WindowSolverBackend::kCeres || !bounds_.empty()) {
-    return solveWithCeres(options);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  WindowSolverSummary summary;
-  // Layout: free state blocks in the order added, then the landmarks.
+void WindowSolver::layoutBlocks() {
+  // Free state blocks in the order added, then the landmarks.
   num_state_ = 0;
   num_landmarks_ = 0;
   plus_offset_.assign(blocks_.size(), 0);
@@ -574,92 +591,126 @@ WindowSolverSummary WindowSolver::solve(const WindowSolverOptions& options) {
     }
   }
   plus_jacobians_.assign(plus_size, 0.0);
+}
+
+bool WindowSolver::timedEvaluate(bool linearize, double* cost, WindowSolverSummary& summary) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool ok = evaluate(linearize, cost);
+  summary.evaluation_ms += 1e3 * elapsedS(t0);
+  return ok;
+}
+
+double WindowSolver::savedNorm() const {
+  double x_norm = 0.0;
+  for (const double v : saved_) x_norm += v * v;
+  return std::sqrt(x_norm);
+}
+
+void WindowSolver::prepareDogleg(DoglegState& dl, WindowSolverSummary& summary) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < num_state_; ++i)
+    dl.D[i] = std::sqrt(std::clamp(H_(i, i), kMinDiagonal, kMaxDiagonal));
+  for (int l = 0; l < num_landmarks_; ++l) {
+    dl.D[num_state_ + l] = std::sqrt(
+        std::clamp(landmarks_[static_cast<std::size_t>(l)].h, kMinDiagonal, kMaxDiagonal));
+  }
+  // Gradient in the D-scaled space, and the Cauchy point -alpha gradient:
+  // alpha = |D^-1 g|^2 / |J D^-2 g|^2.
+  dl.gradient = g_.array() / dl.D.array();
+  const Eigen::VectorXd v = dl.gradient.array() / dl.D.array();
+  const double curvature = quadraticForm(v);
+  dl.alpha = curvature > 0.0 ? dl.gradient.squaredNorm() / curvature : 0.0;
+  dl.gauss_newton_ok = false;
+  while (dl.mu <= kMaxMu) {
+    if (solveGaussNewton(dl.mu, &dl.gauss_newton)) {
+      dl.gauss_newton_ok = true;
+      break;
+    }
+    dl.mu *= kMuIncrease;
+  }
+  summary.linear_solver_ms += 1e3 * elapsedS(t0);
+}
+
+double WindowSolver::doglegStep(DoglegState& dl) {
+  // Dogleg in the D-scaled space: a = Cauchy point, b = Gauss-Newton step.
+  const Eigen::VectorXd b = dl.D.array() * dl.gauss_newton.array();
+  const double gradient_norm = dl.gradient.norm();
+  const double radius = dl.radius;
+  if (b.norm() <= radius) {
+    dl.step = dl.gauss_newton;
+    return b.norm();
+  }
+  if (gradient_norm * dl.alpha >= radius) {
+    dl.step = -(radius / gradient_norm) * dl.gradient.array() / dl.D.array();
+    return radius;
+  }
+  // |a + beta (b - a)| = radius, beta in [0, 1].
+  const Eigen::VectorXd a = -dl.alpha * dl.gradient;
+  const double a2 = a.squaredNorm();
+  const double b_dot_a = b.dot(a);
+  const double bma2 = a2 - 2.0 * b_dot_a + b.squaredNorm();
+  const double c = b_dot_a - a2;
+  const double d = std::sqrt(c * c + bma2 * (radius * radius - a2));
+  const double beta = c <= 0.0 ? (d - c) / bma2 : (radius * radius - a2) / (d + c);
+  dl.step = (a + beta * (b - a)).array() / dl.D.array();
+  return radius;
+}
+
+bool WindowSolver::acceptStep(double candidate, double quality, double step_norm,
+                              DoglegState& dl, double* cost, WindowSolverSummary& summary) {
+  ++summary.accepted_steps;
+  summary.last_relative_cost_change = *cost > 0.0 ? (*cost - candidate) / *cost : 0.0;
+  if (!timedEvaluate(true, cost, summary)) {
+    restoreState();
+    timedEvaluate(false, cost, summary);
+    return false;
+  }
+  saveState();
+  dl.x_norm = savedNorm();
+  if (quality < kDecreaseThreshold) dl.radius *= 0.5;
+  if (quality > kIncreaseThreshold) dl.radius = std::max(dl.radius, 3.0 * step_norm);
+  dl.mu = std::max(kMinMu, 2.0 * dl.mu / kMuIncrease);
+  return true;
+}
+
+WindowSolverSummary WindowSolver::solve(const WindowSolverOptions& options) {
+  if (options.backend == WindowSolverBackend::kCeres || !bounds_.empty()) {
+    return solveWithCeres(options);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  WindowSolverSummary summary;
+  layoutBlocks();
   for (const Residual& res : residuals_) summary.num_residual_blocks += res.active ? 1 : 0;
   const int n = num_state_ + num_landmarks_;
 
   double cost = 0.0;
-  auto timed_evaluate = [&](bool linearize, double* c) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const bool ok = evaluate(linearize, c);
-    summary.evaluation_ms += 1e3 * elapsedS(t0);
-    return ok;
-  };
-  if (!timed_evaluate(true, &cost)) {
+  if (!timedEvaluate(true, &cost, summary)) {
     summary.total_ms = 1e3 * elapsedS(start);
     return summary;
   }
   summary.usable = true;
   summary.initial_cost = cost;
   saveState();
-  double x_norm = 0.0;
-  for (const double v : saved_) x_norm += v * v;
-  x_norm = std::sqrt(x_norm);
-
-  double radius = options.initial_trust_region_radius;
-  double mu = kMinMu;
+  DoglegState dl(n, options.initial_trust_region_radius, kMinMu);
+  dl.x_norm = savedNorm();
   bool reuse = false;
-  Eigen::VectorXd D(n), gradient(n), gauss_newton(n), step(n);
-  double alpha = 0.0;
-  bool gauss_newton_ok = false;
   while (summary.tried_steps < options.max_num_iterations && n > 0) {
     if (elapsedS(start) >= options.max_solver_time_s) break;
     if ((g_.array() / scale_.array()).abs().maxCoeff() <= kGradientTolerance) break;
     if (!reuse) {
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < num_state_; ++i)
-        D[i] = std::sqrt(std::clamp(H_(i, i), kMinDiagonal, kMaxDiagonal));
-      for (int l = 0; l < num_landmarks_; ++l) {
-        D[num_state_ + l] = std::sqrt(
-            std::clamp(landmarks_[static_cast<std::size_t>(l)].h, kMinDiagonal, kMaxDiagonal));
-      }
-      // Gradient in the D-scaled space, and the Cauchy point -alpha gradient:
-      // alpha = |D^-1 g|^2 / |J D^-2 g|^2.
-      gradient = g_.array() / D.array();
-      const Eigen::VectorXd v = gradient.array() / D.array();
-      const double curvature = quadraticForm(v);
-      alpha = curvature > 0.0 ? gradient.squaredNorm() / curvature : 0.0;
-      gauss_newton_ok = false;
-      while (mu <= kMaxMu) {
-        if (solveGaussNewton(mu, &gauss_newton)) {
-          gauss_newton_ok = true;
-          break;
-        }
-        mu *= kMuIncrease;
-      }
-      summary.linear_solver_ms += 1e3 * elapsedS(t0);
+      prepareDogleg(dl, summary);
       reuse = true;
     }
-    if (!gauss_newton_ok) break;
-    // Dogleg in the D-scaled space: a = Cauchy point, b = Gauss-Newton step.
-    const Eigen::VectorXd b = D.array() * gauss_newton.array();
-    const double gradient_norm = gradient.norm();
-    double step_norm = 0.0;
-    if (b.norm() <= radius) {
-      step = gauss_newton;
-      step_norm = b.norm();
-    } else if (gradient_norm * alpha >= radius) {
-      step = -(radius / gradient_norm) * gradient.array() / D.array();
-      step_norm = radius;
-    } else {
-      // |a + beta (b - a)| = radius, beta in [0, 1].
-      const Eigen::VectorXd a = -alpha * gradient;
-      const double a2 = a.squaredNorm();
-      const double b_dot_a = b.dot(a);
-      const double bma2 = a2 - 2.0 * b_dot_a + b.squaredNorm();
-      const double c = b_dot_a - a2;
-      const double d = std::sqrt(c * c + bma2 * (radius * radius - a2));
-      const double beta = c <= 0.0 ? (d - c) / bma2 : (radius * radius - a2) / (d + c);
-      step = (a + beta * (b - a)).array() / D.array();
-      step_norm = radius;
-    }
+    if (!dl.gauss_newton_ok) break;
+    const double step_norm = doglegStep(dl);
     ++summary.tried_steps;
-    const double model_decrease = -(g_.dot(step) + 0.5 * quadraticForm(step));
-    const Eigen::VectorXd delta = scale_.array() * step.array();
+    const double model_decrease = -(g_.dot(dl.step) + 0.5 * quadraticForm(dl.step));
+    const Eigen::VectorXd delta = scale_.array() * dl.step.array();
     applyStep(delta);
     double candidate = std::numeric_limits<double>::infinity();
-    const bool evaluated = timed_evaluate(false, &candidate);
+    const bool evaluated = timedEvaluate(false, &candidate, summary);
     if (!evaluated) candidate = std::numeric_limits<double>::infinity();
-    if (delta.norm() <= kParameterTolerance * (x_norm + kParameterTolerance)) {
+    if (delta.norm() <= kParameterTolerance * (dl.x_norm + kParameterTolerance)) {
       restoreState();
       break;
     }
@@ -669,26 +720,13 @@ WindowSolverSummary WindowSolver::solve(const WindowSolverOptions& options) {
       break;
     }
     const double quality = model_decrease > 0.0 ? (cost - candidate) / model_decrease : -1.0;
-    if (evaluated && quality > kMinRelativeDecrease) {
-      ++summary.accepted_steps;
-      summary.last_relative_cost_change = cost > 0.0 ? (cost - candidate) / cost : 0.0;
-      if (!timed_evaluate(true, &cost)) {
-        restoreState();
-        timed_evaluate(false, &cost);
-        break;
-      }
-      saveState();
-      x_norm = 0.0;
-      for (const double v : saved_) x_norm += v * v;
-      x_norm = std::sqrt(x_norm);
-      if (quality < kDecreaseThreshold) radius *= 0.5;
-      if (quality > kIncreaseThreshold) radius = std::max(radius, 3.0 * step_norm);
-      mu = std::max(kMinMu, 2.0 * mu / kMuIncrease);
-      reuse = false;
-    } else {
+    if (!(evaluated && quality > kMinRelativeDecrease)) {
       restoreState();
-      radius *= 0.5;
+      dl.radius *= 0.5;
+      continue;
     }
+    if (!acceptStep(candidate, quality, step_norm, dl, &cost, summary)) break;
+    reuse = false;
   }
   summary.final_cost = cost;
   summary.total_ms = 1e3 * elapsedS(start);

@@ -8,7 +8,7 @@
 //   S -= w w^T / h_ll,   w = the landmark's column of J^T J over the state blocks it sees,
 // done in fixed-size pieces. Ceres does the same work with generic dynamic-size blocks and a lock
 // per cell; on the window this solver gives the same steps at about half the time
-// (docs/speed.md, session 10).
+// (docs/speed.md).
 //
 // Residuals are ceres::CostFunction objects (ambient Jacobians, row-major) with an optional
 // ceres::LossFunction, so the factors serve this solver, Ceres and the marginalization alike.
@@ -121,7 +121,50 @@ class WindowSolver {
     const double* J;
   };
 
+  /// The dogleg's scaled-space quantities of the current linearization.
+  struct DoglegState {
+    DoglegState(int n, double initial_radius, double initial_mu)
+        : D(n), gradient(n), gauss_newton(n), step(n), radius(initial_radius), mu(initial_mu) {}
+    Eigen::VectorXd D;             ///< sqrt of the clamped diagonal of H
+    Eigen::VectorXd gradient;      ///< D^-1 g
+    Eigen::VectorXd gauss_newton;  ///< the (Levenberg-regularized) Gauss-Newton step
+    Eigen::VectorXd step;          ///< the step tried, in the Jacobi-scaled variables
+    double alpha = 0.0;            ///< the Cauchy point is -alpha gradient
+    double radius;                 ///< trust region radius in the D-scaled space
+    double mu;                     ///< Levenberg regularization mu D^2
+    bool gauss_newton_ok = false;
+    double x_norm = 0.0;           ///< |x| of the saved state (the parameter tolerance's scale)
+  };
+
   int blockIndex(const double* x) const;
+  /// Offsets of the free blocks: state blocks in the order added, then the landmarks.
+  void layoutBlocks();
+  bool timedEvaluate(bool linearize, double* cost, WindowSolverSummary& summary);
+  /// |x| of the saved state.
+  double savedNorm() const;
+  /// D, the scaled gradient, the Cauchy step length and the Gauss-Newton step at the current
+  /// linearization (mu raised until the reduced system is positive definite).
+  void prepareDogleg(DoglegState& dl, WindowSolverSummary& summary);
+  /// Takes the evaluated step (new linearization, radius and mu updated); false when the new
+  /// point cannot be linearized (the previous one restored).
+  bool acceptStep(double candidate, double quality, double step_norm, DoglegState& dl,
+                  double* cost, WindowSolverSummary& summary);
+  /// The dogleg step inside the radius (into dl.step); its length in the D-scaled space.
+  static double doglegStep(DoglegState& dl);
+  /// Zeroes H, g and the landmarks and evaluates the manifolds' plus Jacobians.
+  void resetLinearization();
+  /// The Jacobian pointers of one residual into jacobian_buffer_ (null for constant blocks).
+  double** jacobianPointers(const Residual& res, int m);
+  /// Jacobi scaling of H, g and the landmarks (scale_).
+  void scaleSystem();
+  /// Folds the robust loss into r and the ambient Jacobians (Triggs' correction).
+  void correctForLoss(const Residual& res, Eigen::Map<Eigen::VectorXd>& r);
+  /// Tangent Jacobians of the residual's free state blocks into pieces_; the landmark's, or null.
+  const double* tangentPieces(const Residual& res, int m);
+  /// Adds J^T J to the upper triangle of H and J^T r to g for pieces_.
+  void addStatePieces(int m, const double* r);
+  /// Adds the landmark's j^T j, j^T r and its couplings J_state^T j.
+  void addLandmark(const Residual& res, int m, const double* J_landmark, const double* r);
   WindowSolverSummary solveWithCeres(const WindowSolverOptions& options);
   bool evaluateResidual(const Residual& res, double* cost, double* r, double** jacobians) const;
   /// Cost at the current values, and with `linearize` the normal equations H, g, landmarks_.

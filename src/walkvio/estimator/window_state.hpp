@@ -19,7 +19,7 @@
 
 namespace walkvio::estimator {
 
-/// Leg kinematics at one window frame (design 2.2), LF RF LH RH.
+/// Leg kinematics at one window frame, legs LF RF LH RH.
 struct FootFrame {
   bool valid = false;  ///< joint data covered the frame's stamp
   std::array<Eigen::Vector3d, 4> s_body{};  ///< foot points in the body frame [m]

@@ -1,8 +1,8 @@
 #pragma once
-// Leg kinematic factor between window frames i and j (design 2.3; the paper's r_L).
+// Leg kinematic factor between window frames i and j (the paper's r_L).
 //
 // A foot in ground contact during the whole interval [t_i, t_j] stays put in the world, so its
-// body-frame positions s_i = lk(theta_i), s_j = lk(theta_j) (design 2.2) satisfy
+// body-frame positions s_i = lk(theta_i), s_j = lk(theta_j) satisfy
 //   p_w = R_wb_i s_i + p_wb_i = R_wb_j s_j + p_wb_j,  hence
 //   r_L = s_j - R_wb_j^T (R_wb_i s_i + p_wb_i - p_wb_j)            (3, body frame j) [m]
 // The cost function returns W r_L with a 3x3 weight W = L Gamma: L the square-root information of

@@ -130,118 +130,141 @@ SchurComplement eliminate(Eigen::MatrixXd& H, Eigen::VectorXd& g, int m, double 
   return out;
 }
 
-}  // namespace
-
-std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_threshold) const {
+/// The blocks of all terms: their info, first-seen order (a deterministic layout), the info of
+/// each term's blocks in term order (map nodes stay put), and the offsets: dropped coordinates
+/// first (m of them), then the kept ones (k).
+struct BlockLayout {
   std::map<const double*, BlockInfo> blocks;
-  std::vector<const double*> order;  // first-seen order, for a deterministic layout
-  // The terms' blocks in term order, looked up once (map nodes stay put): a window has
-  // thousands of terms, and the accumulation below would repeat every lookup.
+  std::vector<const double*> order;
   std::vector<BlockInfo*> term_blocks;
-  for (const MarginalizationTerm& term : terms_) {
+  std::vector<bool> one_dim;  ///< per dropped coordinate: a 1-dim dropped block
+  int m = 0;
+  int k = 0;
+};
+
+void collectBlocks(const std::vector<MarginalizationTerm>& terms,
+                   const std::vector<std::pair<const double*, BlockKind>>& kinds,
+                   const std::vector<const double*>& constants, BlockLayout& layout) {
+  // The terms' blocks in term order, looked up once: a window has thousands of terms, and the
+  // accumulation would repeat every lookup.
+  for (const MarginalizationTerm& term : terms) {
     const auto& sizes = term.cost->parameter_block_sizes();
     for (std::size_t b = 0; b < term.parameter_blocks.size(); ++b) {
       const double* address = term.parameter_blocks[b];
-      auto [it, inserted] = blocks.try_emplace(address);
-      term_blocks.push_back(&it->second);
+      auto [it, inserted] = layout.blocks.try_emplace(address);
+      layout.term_blocks.push_back(&it->second);
       if (inserted) {
-        order.push_back(address);
+        layout.order.push_back(address);
         it->second.ambient = sizes[b];
-        for (const auto& [ptr, kind] : kinds_) {
+        for (const auto& [ptr, kind] : kinds) {
           if (ptr == address) it->second.kind = kind;
         }
         it->second.tangent = tangentSize(it->second.kind, sizes[b]);
         it->second.constant =
-            std::find(constants_.begin(), constants_.end(), address) != constants_.end();
+            std::find(constants.begin(), constants.end(), address) != constants.end();
       }
       if (term.drop[b]) it->second.drop = true;
     }
   }
-  int m = 0, k = 0;
-  std::vector<bool> one_dim;  // per dropped coordinate
-  for (const double* address : order) {
-    BlockInfo& info = blocks[address];
-    if (info.drop && !info.constant) {
-      info.offset = m;
-      m += info.tangent;
-      one_dim.insert(one_dim.end(), static_cast<std::size_t>(info.tangent), info.tangent == 1);
-    }
-  }
-  for (const double* address : order) {
-    BlockInfo& info = blocks[address];
-    if (!info.drop && !info.constant) {
-      info.offset = m + k;
-      k += info.tangent;
-    }
-  }
-  if (k == 0) return std::nullopt;
+}
 
-  const int n = m + k;
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-  // Per-term buffers, reused: a window has thousands of terms.
+void assignOffsets(BlockLayout& layout) {
+  for (const double* address : layout.order) {
+    BlockInfo& info = layout.blocks[address];
+    if (info.drop && !info.constant) {
+      info.offset = layout.m;
+      layout.m += info.tangent;
+      layout.one_dim.insert(layout.one_dim.end(), static_cast<std::size_t>(info.tangent),
+                            info.tangent == 1);
+    }
+  }
+  for (const double* address : layout.order) {
+    BlockInfo& info = layout.blocks[address];
+    if (!info.drop && !info.constant) {
+      info.offset = layout.m + layout.k;
+      layout.k += info.tangent;
+    }
+  }
+}
+
+/// Per-term buffers, reused: a window has thousands of terms.
+struct TermBuffers {
   Eigen::VectorXd r;
   std::vector<RowMajorMatrix> J_ambient;
   std::vector<double*> J_ptrs;
   std::vector<Eigen::MatrixXd> J_tangent;
-  std::size_t first_block = 0;  // of the term in term_blocks
-  for (const MarginalizationTerm& term : terms_) {
-    const int rows = term.cost->num_residuals();
-    const auto& sizes = term.cost->parameter_block_sizes();
-    r.resize(rows);
-    J_ambient.resize(sizes.size());
-    J_ptrs.resize(sizes.size());
-    J_tangent.resize(sizes.size());
-    const BlockInfo* const* term_info = term_blocks.data() + first_block;
-    first_block += sizes.size();
-    for (std::size_t b = 0; b < sizes.size(); ++b) {
-      J_ambient[b].resize(rows, sizes[b]);
-      J_ptrs[b] = term_info[b]->constant ? nullptr : J_ambient[b].data();
-    }
-    if (!term.cost->Evaluate(term.parameter_blocks.data(), r.data(), J_ptrs.data())) {
-      return std::nullopt;
-    }
-    for (std::size_t b = 0; b < sizes.size(); ++b) {
-      if (term_info[b]->constant) {
-        J_tangent[b].resize(rows, 0);
-      } else if (term_info[b]->kind == BlockKind::kPose) {
-        Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus;
-        PoseManifold().PlusJacobian(term.parameter_blocks[b], plus.data());
-        J_tangent[b].noalias() = J_ambient[b] * plus;
-      } else {
-        J_tangent[b] = J_ambient[b];
-      }
-    }
-    if (term.loss) applyLoss(*term.loss, r, J_tangent);
-    for (std::size_t a = 0; a < sizes.size(); ++a) {
-      const BlockInfo& ia = *term_info[a];
-      if (ia.constant) continue;
-      g.segment(ia.offset, ia.tangent).noalias() += J_tangent[a].transpose() * r;
-      // The upper triangle only (block rows before block columns); mirrored below.
-      for (std::size_t c = a; c < sizes.size(); ++c) {
-        const BlockInfo& ic = *term_info[c];
-        if (ic.constant) continue;
-        const bool upper = ia.offset <= ic.offset;
-        const BlockInfo& row = upper ? ia : ic;
-        const BlockInfo& col = upper ? ic : ia;
-        H.block(row.offset, col.offset, row.tangent, col.tangent).noalias() +=
-            J_tangent[upper ? a : c].transpose() * J_tangent[upper ? c : a];
-      }
+};
+
+/// Linearizes one term at the blocks' values into buffers.r and buffers.J_tangent (loss folded
+/// in); false when it cannot be evaluated.
+bool linearizeTerm(const MarginalizationTerm& term, const BlockInfo* const* term_info,
+                   TermBuffers& buffers) {
+  const int rows = term.cost->num_residuals();
+  const auto& sizes = term.cost->parameter_block_sizes();
+  buffers.r.resize(rows);
+  buffers.J_ambient.resize(sizes.size());
+  buffers.J_ptrs.resize(sizes.size());
+  buffers.J_tangent.resize(sizes.size());
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    buffers.J_ambient[b].resize(rows, sizes[b]);
+    buffers.J_ptrs[b] = term_info[b]->constant ? nullptr : buffers.J_ambient[b].data();
+  }
+  if (!term.cost->Evaluate(term.parameter_blocks.data(), buffers.r.data(),
+                           buffers.J_ptrs.data())) {
+    return false;
+  }
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    if (term_info[b]->constant) {
+      buffers.J_tangent[b].resize(rows, 0);
+    } else if (term_info[b]->kind == BlockKind::kPose) {
+      Eigen::Matrix<double, 7, 6, Eigen::RowMajor> plus;
+      PoseManifold().PlusJacobian(term.parameter_blocks[b], plus.data());
+      buffers.J_tangent[b].noalias() = buffers.J_ambient[b] * plus;
+    } else {
+      buffers.J_tangent[b] = buffers.J_ambient[b];
     }
   }
-  H.triangularView<Eigen::StrictlyLower>() = H.transpose();
-  const SchurComplement schur = eliminate(H, g, m, eigenvalue_threshold, one_dim);
+  if (term.loss) applyLoss(*term.loss, buffers.r, buffers.J_tangent);
+  return true;
+}
+
+/// g += J^T r and the upper triangle of H += J^T J (block rows before block columns).
+void addToNormalEquations(const BlockInfo* const* term_info, std::size_t num_blocks,
+                          const TermBuffers& buffers, Eigen::MatrixXd& H, Eigen::VectorXd& g) {
+  const std::vector<Eigen::MatrixXd>& J_tangent = buffers.J_tangent;
+  for (std::size_t a = 0; a < num_blocks; ++a) {
+    const BlockInfo& ia = *term_info[a];
+    if (ia.constant) continue;
+    g.segment(ia.offset, ia.tangent).noalias() += J_tangent[a].transpose() * buffers.r;
+    for (std::size_t c = a; c < num_blocks; ++c) {
+      const BlockInfo& ic = *term_info[c];
+      if (ic.constant) continue;
+      const bool upper = ia.offset <= ic.offset;
+      const BlockInfo& row = upper ? ia : ic;
+      const BlockInfo& col = upper ? ic : ia;
+      H.block(row.offset, col.offset, row.tangent, col.tangent).noalias() +=
+          J_tangent[upper ? a : c].transpose() * J_tangent[upper ? c : a];
+    }
+  }
+}
+
+/// The prior r(x) = r0 + J (x [-] x0) on the kept blocks from H*, b*.
+MarginalizationPrior priorFromSchur(const SchurComplement& schur, double eigenvalue_threshold,
+                                    const BlockLayout& layout) {
   const Eigen::MatrixXd& H_star = schur.H;
   const Eigen::VectorXd& b_star = schur.b;
-
   // H* = P^T L D L^T P (LDLT with pivoting, which copes with the semi-definite H*: the gauge
   // directions have no information) gives J = D^(1/2) L^T P and r0 = D^(-1/2) L^-1 P b*, so that
   // J^T J = H* and J^T r0 = b*. Pivots below the threshold give zero rows.
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(0.5 * (H_star + H_star.transpose()));
   const Eigen::VectorXd D = ldlt.vectorD();
-  const Eigen::VectorXd D_sqrt = (D.array() > eigenvalue_threshold).select(D.cwiseMax(0.0).cwiseSqrt(), 0.0);
-  const Eigen::VectorXd D_inv_sqrt =
-      (D.array() > eigenvalue_threshold).select(D.cwiseMax(eigenvalue_threshold).cwiseSqrt().cwiseInverse(), 0.0);
+  const Eigen::VectorXd D_sqrt =
+      (D.array() > eigenvalue_threshold).select(D.cwiseMax(0.0).cwiseSqrt(), 0.0);
+  const Eigen::VectorXd D_inv_sqrt = (D.array() > eigenvalue_threshold)
+                                         .select(D.cwiseMax(eigenvalue_threshold)
+                                                     .cwiseSqrt()
+                                                     .cwiseInverse(),
+                                                 0.0);
   const Eigen::PermutationMatrix<Eigen::Dynamic> P(ldlt.transpositionsP());
   const Eigen::MatrixXd L = ldlt.matrixL();
   const Eigen::VectorXd Pb = P * b_star;
@@ -250,8 +273,9 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
   MarginalizationPrior prior;
   prior.jacobian = D_sqrt.asDiagonal() * (L.transpose() * P);
   prior.residual = D_inv_sqrt.asDiagonal() * Linv_Pb;
-  for (const double* address : order) {
-    const BlockInfo& info = blocks[address];
+  // Columns of the prior follow the kept blocks' order (offsets were assigned in that order).
+  for (const double* address : layout.order) {
+    const BlockInfo& info = layout.blocks.at(address);
     if (info.drop || info.constant) continue;
     MarginalizationPrior::Block block;
     block.address = const_cast<double*>(address);
@@ -260,8 +284,32 @@ std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_
     block.linearization_point.assign(address, address + info.ambient);
     prior.blocks.push_back(std::move(block));
   }
-  // Columns of the prior follow the kept blocks' order (offsets were assigned in that order).
   return prior;
+}
+
+}  // namespace
+
+std::optional<MarginalizationPrior> Marginalizer::marginalize(double eigenvalue_threshold) const {
+  BlockLayout layout;
+  collectBlocks(terms_, kinds_, constants_, layout);
+  assignOffsets(layout);
+  if (layout.k == 0) return std::nullopt;
+
+  const int n = layout.m + layout.k;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+  TermBuffers buffers;
+  std::size_t first_block = 0;  // of the term in term_blocks
+  for (const MarginalizationTerm& term : terms_) {
+    const std::size_t num_blocks = term.cost->parameter_block_sizes().size();
+    const BlockInfo* const* term_info = layout.term_blocks.data() + first_block;
+    first_block += num_blocks;
+    if (!linearizeTerm(term, term_info, buffers)) return std::nullopt;
+    addToNormalEquations(term_info, num_blocks, buffers, H, g);
+  }
+  H.triangularView<Eigen::StrictlyLower>() = H.transpose();
+  const SchurComplement schur = eliminate(H, g, layout.m, eigenvalue_threshold, layout.one_dim);
+  return priorFromSchur(schur, eigenvalue_threshold, layout);
 }
 
 MarginalizationFactor::MarginalizationFactor(std::shared_ptr<const MarginalizationPrior> prior)
