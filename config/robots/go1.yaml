@@ -1,8 +1,7 @@
-# Unitree Go1 with the unitree_ros description (robots/go1_description/urdf/go1.urdf).
-# Keys: docs/legs.md. Unitree legs map to project legs as LF=FL, RF=FR, LH=RL, RH=RR.
-# EDIT `urdf` to where your go1.urdf is (absolute, or relative to this file's folder);
-# the value below is the shared reference checkout next to the repository.
-urdf: ../../../shared/robots/go1.urdf
+# Unitree Go1 with the project's kinematic model models/go1.urdf (numbers from unitree_ros
+# robots/go1_description/urdf/go1.urdf; docs/robot-models.md). Keys: docs/legs.md.
+# Unitree legs map to project legs as LF=FL, RF=FR, LH=RL, RH=RR.
+urdf: ../../models/go1.urdf   # relative to this file's folder
 base_link: base                  # the URDF root; `trunk` hangs below it by an identity joint
 legs:
   LF: {joints: [FL_hip_joint, FL_thigh_joint, FL_calf_joint], foot_link: FL_foot}

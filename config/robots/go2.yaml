@@ -1,8 +1,7 @@
-# Unitree Go2 with the unitree_ros description (robots/go2_description/urdf/go2_description.urdf).
-# Keys: docs/legs.md. Unitree legs map to project legs as LF=FL, RF=FR, LH=RL, RH=RR.
-# EDIT `urdf` to where your go2_description.urdf is (absolute, or relative to this file's folder);
-# the value below is the shared reference checkout next to the repository.
-urdf: ../../../shared/robots/go2.urdf
+# Unitree Go2 with the project's kinematic model models/go2.urdf (numbers from unitree_ros
+# robots/go2_description/urdf/go2_description.urdf; docs/robot-models.md). Keys: docs/legs.md.
+# Unitree legs map to project legs as LF=FL, RF=FR, LH=RL, RH=RR.
+urdf: ../../models/go2.urdf   # relative to this file's folder
 base_link: base
 legs:
   LF: {joints: [FL_hip_joint, FL_thigh_joint, FL_calf_joint], foot_link: FL_foot}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/eval/relative_error.hpp"
 
@@ -56,7 +57,7 @@ TEST(RelativeErrors, ZeroForAPerfectEstimateAndScaleDriftShows) {
   for (int i = 0; i < 200; ++i) {
     const double a = 0.05 * i;
     p.emplace_back(3.0 * std::cos(a), 3.0 * std::sin(a), 0.0);
-    R.push_back(so3::rotZ(a + M_PI / 2));
+    R.push_back(so3::rotZ(a + kPi / 2));
   }
   const std::vector<double> d = distancesFromStart(p);
   const RelativeErrors same = computeRelativeErrors(p, R, p, R, d, 5.0, 1.0);

@@ -10,6 +10,7 @@ walkvio_add_test(test_sim
     test_motion_gait.cpp
     test_motion_path.cpp
     test_motion_profile_yaml.cpp
+    test_rng.cpp
   DEPS walkvio::sim walkvio::io)
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 

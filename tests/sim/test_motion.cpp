@@ -14,13 +14,9 @@
 namespace walkvio::sim {
 namespace {
 
-constexpr TimeNs kMs = 1'000'000;
+using testing::pathOf;
 
-PathConfig pathOf(PathShape shape) {
-  PathConfig c;
-  c.shape = shape;
-  return c;
-}
+constexpr TimeNs kMs = 1'000'000;
 
 /// Foot point of every leg in the world through forward kinematics of q at the body pose.
 std::array<Eigen::Vector3d, kNumLegs> fkFeetWorld(const legs::LegKinematics& kin,

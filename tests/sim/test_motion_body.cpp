@@ -6,13 +6,14 @@
 #include <cmath>
 
 #include "test_motion_support.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/sim/body_motion.hpp"
 
 namespace walkvio::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 Se3 anymalBaseBody() {
   return io::loadRobotConfig(testing::sourcePath("config/robots/anymal_c.yaml"))
@@ -224,7 +225,7 @@ TEST(MotionBody, StaysInBoundsAndHeadsAlongThePath) {
           s.T_world_body.rotation() * T_base_body.rotation().transpose();
       const double yaw = testing::rollPitchYaw(R_world_base).z();
       // Heading = path heading + yaw wobble (1 deg, jitter up to 1.3x) + shock cross-coupling.
-      ASSERT_LT(std::abs(std::remainder(yaw - body.pathPose(t).heading_rad, 2 * 3.141592653589793)),
+      ASSERT_LT(std::abs(std::remainder(yaw - body.pathPose(t).heading_rad, 2 * kPi)),
                 1.5 * kDeg);
     }
   }

@@ -1,4 +1,4 @@
-// The deterministic RNG and the trot schedule: timing of both profiles, support, jitter by seed,
+// The trot schedule: timing of both profiles, support, jitter by seed,
 // the phase's derivatives.
 
 #include <gtest/gtest.h>
@@ -9,44 +9,11 @@
 #include "test_motion_support.hpp"
 #include "walkvio/core/types.hpp"
 #include "walkvio/sim/gait.hpp"
-#include "walkvio/sim/rng.hpp"
 
 namespace walkvio::sim {
 namespace {
 
 constexpr int kLF = 0, kRF = 1, kLH = 2, kRH = 3;
-
-TEST(MotionRng, IsDeterministicAndWellDistributed) {
-  Rng a(42), b(42), c(43);
-  for (int i = 0; i < 100; ++i) {
-    const std::uint64_t x = a.nextU64();
-    ASSERT_EQ(x, b.nextU64());
-    ASSERT_NE(x, c.nextU64());
-  }
-  // splitmix64 reference value: the first output for seed 0.
-  EXPECT_EQ(Rng(0).nextU64(), 0xe220a8397b1dcdafULL);
-  EXPECT_NE(deriveSeed(7, "imu"), deriveSeed(7, "gait_timing"));
-  EXPECT_NE(deriveSeed(7, "imu"), deriveSeed(8, "imu"));
-  EXPECT_EQ(deriveSeed(7, "imu"), deriveSeed(7, "imu"));
-
-  Rng r(123);
-  constexpr int n = 200000;
-  double su = 0, sn = 0, sn2 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double u = r.uniform();
-    ASSERT_GE(u, 0.0);
-    ASSERT_LT(u, 1.0);
-    su += u;
-    const double z = r.normal();
-    sn += z;
-    sn2 += z * z;
-  }
-  // 5-sigma bounds of the sample statistics: sd(mean u) = 0.29/sqrt(n), sd(mean z) = 1/sqrt(n),
-  // sd(mean z^2) = sqrt(2/n).
-  EXPECT_NEAR(su / n, 0.5, 5 * 0.29 / std::sqrt(n));
-  EXPECT_NEAR(sn / n, 0.0, 5 / std::sqrt(n));
-  EXPECT_NEAR(sn2 / n, 1.0, 5 * std::sqrt(2.0 / n));
-}
 
 std::vector<TimeNs> touchdowns(const GaitSchedule& g, int leg) {
   std::vector<TimeNs> out;

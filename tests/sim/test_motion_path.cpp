@@ -5,20 +5,16 @@
 
 #include <cmath>
 
+#include "test_motion_support.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/sim/path.hpp"
 #include "walkvio/sim/path_timing.hpp"
 
 namespace walkvio::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-PathConfig shape(PathShape s) {
-  PathConfig c;
-  c.shape = s;
-  return c;
-}
+using testing::pathOf;
 
 TEST(MotionPath, ParsesShapeNames) {
   EXPECT_EQ(parsePathShape("square"), PathShape::kSquare);
@@ -32,7 +28,7 @@ TEST(MotionPath, ParsesShapeNames) {
 // central differences, the lap closes, and the path stays inside |x|, |y| <= 4.5 m.
 TEST(MotionPath, ShapesAreUnitSpeedClosedAndInBounds) {
   for (const PathShape s : {PathShape::kSquare, PathShape::kCircle, PathShape::kFigure8}) {
-    const Path path(shape(s));
+    const Path path(pathOf(s));
     const double L = path.lapLengthM();
     EXPECT_LT((path.at(0.0).p_world_m - path.at(L).p_world_m).norm(), 1e-9);
     double max_abs = 0.0;
@@ -61,7 +57,7 @@ TEST(MotionPath, ShapesAreUnitSpeedClosedAndInBounds) {
 }
 
 TEST(MotionPath, SquareHasStraightEdgesOnTheSquare) {
-  const PathConfig c = shape(PathShape::kSquare);
+  const PathConfig c = pathOf(PathShape::kSquare);
   const Path path(c);
   EXPECT_NEAR(path.lapTurnRad(), 2.0 * kPi, 1e-12);
   int on_edge = 0;
@@ -83,7 +79,7 @@ TEST(MotionPath, SquareHasStraightEdgesOnTheSquare) {
 }
 
 TEST(MotionPath, CircleHasItsRadius) {
-  const Path path(shape(PathShape::kCircle));
+  const Path path(pathOf(PathShape::kCircle));
   EXPECT_NEAR(path.lapLengthM(), 2.0 * kPi * 3.8, 1e-12);
   for (double x = 0.0; x < 30.0; x += 0.05) {
     ASSERT_NEAR(path.at(x).p_world_m.norm(), 3.8, 1e-9);
@@ -91,7 +87,7 @@ TEST(MotionPath, CircleHasItsRadius) {
 }
 
 TEST(MotionPath, FigureEightCrossesAtTheOriginWithTwoLobes) {
-  const PathConfig c = shape(PathShape::kFigure8);
+  const PathConfig c = pathOf(PathShape::kFigure8);
   const Path path(c);
   const double L = path.lapLengthM();
   EXPECT_NEAR(path.lapTurnRad(), 0.0, 1e-12);
@@ -114,13 +110,13 @@ TEST(MotionPath, FigureEightCrossesAtTheOriginWithTwoLobes) {
 }
 
 TEST(MotionPath, RejectsSizesThatDoNotFit) {
-  PathConfig c = shape(PathShape::kSquare);
+  PathConfig c = pathOf(PathShape::kSquare);
   c.square_corner_radius_m = 3.5;
   EXPECT_THROW(Path{c}, InvalidArgument);
-  c = shape(PathShape::kCircle);
+  c = pathOf(PathShape::kCircle);
   c.circle_radius_m = -1.0;
   EXPECT_THROW(Path{c}, InvalidArgument);
-  c = shape(PathShape::kFigure8);
+  c = pathOf(PathShape::kFigure8);
   c.figure8_crossing_heading_rad = 2.0;
   EXPECT_THROW(Path{c}, InvalidArgument);
 }

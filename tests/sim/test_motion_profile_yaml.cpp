@@ -10,11 +10,12 @@
 #include "support/fixtures.hpp"
 #include "test_motion_support.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 
 namespace walkvio::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 TEST(MotionProfileYaml, LoadsTheShippedProfiles) {
   const MotionProfile small = testing::profile("small");
@@ -44,9 +45,8 @@ std::string shippedText() {
 
 /// Writes `text` to a temporary file, loads it and returns the ConfigError's key and message.
 std::pair<std::string, std::string> configErrorOf(const std::string& text) {
-  const auto dir = walkvio::testing::makeTempDir("motion_profile_yaml");
-  const std::string path = (dir / "bad_motion.yaml").string();
-  std::ofstream(path) << text;
+  const std::string path =
+      walkvio::testing::writeTempFile("motion_profile_yaml", "bad_motion.yaml", text).string();
   try {
     io::loadMotionProfile(path);
   } catch (const ConfigError& e) {

@@ -9,6 +9,7 @@
 #include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
 #include "walkvio/sim/motion_profile.hpp"
+#include "walkvio/sim/path.hpp"
 
 namespace walkvio::sim::testing {
 
@@ -19,6 +20,13 @@ inline std::string sourcePath(const std::string& relative) {
 /// config/sim/motion_<name>.yaml.
 inline MotionProfile profile(const std::string& name) {
   return io::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
+}
+
+/// The default path of one shape.
+inline PathConfig pathOf(PathShape shape) {
+  PathConfig c;
+  c.shape = shape;
+  return c;
 }
 
 inline legs::LegKinematics anymalC() {

@@ -20,7 +20,6 @@ namespace {
 using testing::circlePoses;
 using testing::figure8Poses;
 using testing::forwardCamera;
-using testing::kPi;
 using testing::squarePoses;
 
 double meanAbsDiff(const cv::Mat& a, const cv::Mat& b) {

@@ -9,11 +9,10 @@
 
 #include <Eigen/Geometry>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/se3.hpp"
 
 namespace walkvio::sim::testing {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Camera (x right, y down, z forward) at (x, y, height) looking along yaw, pitched down.
 inline Se3 forwardCamera(double x, double y, double yaw, double height_m = 0.6, double pitch_down_deg = 10.0) {

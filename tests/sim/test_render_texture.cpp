@@ -5,29 +5,12 @@
 #include <vector>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/sim/rng.hpp"
 #include "walkvio/sim/texture.hpp"
 #include "walkvio/sim/texture_patterns.hpp"
-#include "walkvio/sim/world_rng.hpp"
 
 namespace walkvio::sim {
 namespace {
-
-TEST(RenderTexture, SplitMix64MatchesTheReferenceSequence) {
-  // First outputs of the reference splitmix64.c for seed 0 (portable across standard libraries).
-  WorldRng rng(0);
-  EXPECT_EQ(rng.next(), 0xE220A8397B1DCDAFULL);
-  EXPECT_EQ(rng.next(), 0x6E789E6AA1B965F4ULL);
-  EXPECT_EQ(rng.next(), 0x06C45D188009454FULL);
-  WorldRng bounded(42);
-  for (int i = 0; i < 1000; ++i) {
-    const int k = bounded.uniformInt(-3, 5);
-    EXPECT_GE(k, -3);
-    EXPECT_LE(k, 5);
-    const double u = bounded.uniform();
-    EXPECT_GE(u, 0.0);
-    EXPECT_LT(u, 1.0);
-  }
-}
 
 TEST(RenderTexture, MipLevelsAverageTheirFourParentTexels) {
   std::vector<std::uint8_t> base(64 * 64);
@@ -53,7 +36,7 @@ TEST(RenderTexture, MipLevelsAverageTheirFourParentTexels) {
 TEST(RenderTexture, PatternsAreDeterministicAndHaveContrast) {
   for (const PatternKind kind : {PatternKind::kBricks, PatternKind::kChecker, PatternKind::kRectangles,
                                  PatternKind::kPoster, PatternKind::kTiles, PatternKind::kCobbles}) {
-    WorldRng rng_a(7), rng_b(7), rng_c(8);
+    Rng rng_a(7), rng_b(7), rng_c(8);
     const Texture a = makePatternTexture(kind, 8, rng_a);
     const Texture b = makePatternTexture(kind, 8, rng_b);
     const Texture c = makePatternTexture(kind, 8, rng_c);
@@ -64,7 +47,7 @@ TEST(RenderTexture, PatternsAreDeterministicAndHaveContrast) {
     const auto [lo, hi] = std::minmax_element(a.level(0), a.level(0) + n);
     EXPECT_GT(*hi - *lo, 100) << static_cast<int>(kind);
   }
-  WorldRng rng(1);
+  Rng rng(1);
   EXPECT_THROW(makePatternTexture(PatternKind::kBricks, 3, rng), InvalidArgument);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/sim/camera_rig.hpp"
 #include "walkvio/sim/encoder_model.hpp"
@@ -18,7 +19,6 @@
 namespace walkvio::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr TimeNs kSecond = 1'000'000'000;
 
 ImuKinematicsFn staticBody(const Eigen::Matrix3d& R_world_body) {

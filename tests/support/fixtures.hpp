@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace walkvio::testing {
@@ -22,6 +23,17 @@ inline std::filesystem::path makeTempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// Writes `text` to `relative` inside a fresh temporary directory of `test` (makeTempDir, so
+/// earlier files of that test are removed), creating the folders on the way; returns the path.
+inline std::filesystem::path writeTempFile(const std::string& test,
+                                           const std::filesystem::path& relative,
+                                           const std::string& text) {
+  const std::filesystem::path path = makeTempDir(test) / relative;
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+  return path;
 }
 
 }  // namespace walkvio::testing

@@ -5,12 +5,11 @@
 #include <vector>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/vision/camera_model.hpp"
 
 namespace walkvio::vision {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // EuRoC V1_01 cam0 (sensor.yaml).
 CameraIntrinsics eurocCam0() {

@@ -34,11 +34,7 @@ const std::string kIdentity = "1, 0, 0, 0.1, 0, 1, 0, 0.2, 0, 0, 1, 0.3, 0, 0, 0
 const std::string kIntrinsics = "intrinsics: [400.0, 401.0, 320.0, 240.0]\n";
 
 fs::path writeFile(const std::string& test, const std::string& name, const std::string& text) {
-  const fs::path dir = walkvio::testing::makeTempDir(test) / "cam0";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
+  return walkvio::testing::writeTempFile(test, fs::path("cam0") / name, text);
 }
 
 template <typename Fn>

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "support/fixtures.hpp"
+#include "support/sample_stats.hpp"
 #include "walkvio/io/camera_yaml.hpp"
 #include "walkvio/io/euroc_images.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
@@ -18,14 +19,9 @@
 namespace walkvio::vision {
 namespace {
 
-namespace fs = std::filesystem;
+using walkvio::testing::percentile;
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
-}
+namespace fs = std::filesystem;
 
 struct EurocResult {
   int frames = 0;

@@ -14,14 +14,18 @@
 #include <iostream>
 #include <vector>
 
+#include "support/sample_stats.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/sim/render.hpp"
 #include "walkvio/sim/world.hpp"
+#include "walkvio/vision/camera_model.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
 
 namespace walkvio::vision {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using walkvio::testing::percentile;
+
 constexpr int kFrames = 40;
 constexpr TimeNs kFramePeriodNs = 50'000'000;
 constexpr double kBaselineM = 0.05;
@@ -60,13 +64,6 @@ cv::Mat withNoise(const cv::Mat& image, std::uint64_t seed) {
   return out;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
-}
-
 struct Sequence {
   sim::World world = sim::World::generate(sim::WorldConfig{}, 1);
   sim::Renderer renderer{world, sim::RenderConfig{}};
@@ -89,7 +86,7 @@ struct Sequence {
                                               const Eigen::Vector3d& p) const {
     const Eigen::Vector3d p_cam = T_world_cam.inverse() * p;
     if (p_cam.z() < 0.1) return std::nullopt;
-    const Eigen::Vector2d uv = camera.project(p_cam);
+    const Eigen::Vector2d uv = *CameraModel(camera).project(p_cam);
     if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera.width - 1 || uv.y() > camera.height - 1) {
       return std::nullopt;
     }

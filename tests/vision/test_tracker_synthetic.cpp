@@ -11,8 +11,10 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "support/sample_stats.hpp"
 #include "synthetic_images.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/vision/corner_strength.hpp"
 #include "walkvio/vision/debug_draw.hpp"
 #include "walkvio/vision/feature_detection.hpp"
@@ -22,6 +24,8 @@
 namespace walkvio::vision {
 namespace {
 
+using walkvio::testing::median;
+
 using testing::randomTexture;
 using testing::window;
 
@@ -29,12 +33,6 @@ constexpr TimeNs kFramePeriodNs = 50'000'000;  // 20 Hz
 const cv::Size kImageSize(640, 480);
 
 CameraModel pinhole() { return CameraModel(CameraIntrinsics{}); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 TEST(TrackerSynthetic, KnownShiftGivesExactTracksMotionAndVelocity) {
   const cv::Mat texture = randomTexture(cv::Size(800, 640), 3);
@@ -486,7 +484,7 @@ cv::Mat rotatedView(const cv::Mat& texture, const CameraModel& camera,
 TEST(TrackerSynthetic, RotationPredictionTracksFastTurns) {
   const cv::Mat texture = randomTexture(cv::Size(960, 720), 41);
   const CameraModel camera = pinhole();
-  const double yaw = 8.0 * 3.14159265358979323846 / 180.0;
+  const double yaw = 8.0 * kPi / 180.0;
   std::vector<Eigen::Matrix3d> R_cam_ref;
   for (int k = 0; k < 6; ++k) {
     R_cam_ref.push_back(

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 
 namespace walkvio::eval {
@@ -18,7 +19,7 @@ AbsoluteErrors computeAbsoluteErrors(const std::vector<Eigen::Vector3d>& p_est,
   e.rot_deg.reserve(n);
   e.p_est_aligned.reserve(n);
   e.R_est_aligned.reserve(n);
-  constexpr double kRadToDeg = 180.0 / M_PI;
+  constexpr double kRadToDeg = 180.0 / kPi;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d p =
         alignment.scale * (alignment.R_gt_est * p_est[i]) + alignment.t_gt_est;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 
 namespace walkvio::eval {
@@ -89,7 +90,7 @@ RelativeErrors computeRelativeErrors(const std::vector<Eigen::Vector3d>& p_est,
       comparisonIndices(gt_distances, length, max_dist_diff);
   if (comparisons.size() < 2) return out;
 
-  constexpr double kRadToDeg = 180.0 / M_PI;
+  constexpr double kRadToDeg = 180.0 / kPi;
   for (std::size_t i = 0; i < comparisons.size(); ++i) {
     const std::size_t j = comparisons[i];
     // Estimate and ground-truth motion from i to j, expressed in frame i.

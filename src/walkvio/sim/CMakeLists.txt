@@ -24,7 +24,7 @@ set(WALKVIO_SIM_SOURCES
   sim_stream.cpp
 )
 
-set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core Eigen3::Eigen ${OpenCV_LIBS})
+set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core walkvio::vision Eigen3::Eigen ${OpenCV_LIBS})
 if(TARGET walkvio_legs)
   list(APPEND WALKVIO_SIM_PUBLIC_DEPS walkvio::legs)
 endif()

@@ -6,12 +6,12 @@
 #include <thread>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/sim/rng.hpp"
 
 namespace walkvio::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr std::size_t kNormalTableSize = 65536;
 
@@ -71,8 +71,8 @@ CameraRig::CameraRig(const CameraRigConfig& config, const Se3& T_body_base) : co
   if (!(config.exposure_s >= 0.0)) throw InvalidArgument("camera.exposure_s must be >= 0");
   if (!(config.pixel_noise_std >= 0.0))
     throw InvalidArgument("camera.pixel_noise_std must be >= 0");
-  camera_ = PinholeCamera{config.width_px, config.height_px, config.fx_px,
-                          config.fy_px,    config.cx_px,     config.cy_px};
+  camera_ = vision::pinholeIntrinsics(config.width_px, config.height_px, config.fx_px, config.fy_px,
+                                     config.cx_px, config.cy_px);
 
   Eigen::Matrix3d R_base_forward;
   R_base_forward.col(0) = -Eigen::Vector3d::UnitY();  // x_cam: right

@@ -6,12 +6,12 @@
 #include <string>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 
 namespace walkvio::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Touchdowns closer than this are one vibration event (diagonal feet of a trot land together).
 constexpr TimeNs kMergeTouchdownsNs = 5'000'000;
 /// The ringing is dropped after this many decay times (e^-12 ~ 6e-6 of its amplitude).

@@ -6,12 +6,12 @@
 #include <string>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 
 namespace walkvio::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Knot spacing of the position table [m]; the quintic Hermite error at this spacing is far below
 // 1e-12 m for the curvatures used here.
 constexpr double kKnotStepM = 0.005;

@@ -1,29 +1,14 @@
 #pragma once
-// Ideal pinhole camera (D435i-like defaults, no distortion). Camera frame: x right, y down,
-// z forward. Pixel coordinates: u right, v down, pixel centres at integers, so
-//   u = fx * x / z + cx,   v = fy * y / z + cy.
+// The simulator's cameras: ideal pinholes of the vision module's camera model (no distortion;
+// the CameraIntrinsics defaults are the D435i-like simulated camera, 640 x 480, f = 385.75 px).
+// Camera frame x right, y down, z forward; pixel centres at integers:
+//   u = fx x / z + cx,   v = fy y / z + cy   (vision/camera_model.hpp).
 
-#include <Eigen/Core>
+#include "walkvio/vision/camera_model.hpp"
 
 namespace walkvio::sim {
 
-struct PinholeCamera {
-  int width = 640;     ///< [px]
-  int height = 480;    ///< [px]
-  double fx = 385.75;  ///< [px]
-  double fy = 385.75;  ///< [px]
-  double cx = 319.5;   ///< [px]
-  double cy = 239.5;   ///< [px]
-
-  /// Pixel of a point in the camera frame (requires p_cam.z() > 0).
-  Eigen::Vector2d project(const Eigen::Vector3d& p_cam) const {
-    return {fx * p_cam.x() / p_cam.z() + cx, fy * p_cam.y() / p_cam.z() + cy};
-  }
-
-  /// Ray direction through a pixel in the camera frame, scaled so that its z is 1.
-  Eigen::Vector3d backproject(const Eigen::Vector2d& pixel) const {
-    return {(pixel.x() - cx) / fx, (pixel.y() - cy) / fy, 1.0};
-  }
-};
+/// Intrinsics of a simulated camera; its model must be vision::DistortionModel::kNone.
+using PinholeCamera = vision::CameraIntrinsics;
 
 }  // namespace walkvio::sim

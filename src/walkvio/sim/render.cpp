@@ -26,6 +26,10 @@ void validate(const RenderConfig& config) {
 void validate(const PinholeCamera& camera) {
   if (camera.width <= 0 || camera.height <= 0) throw InvalidArgument("PinholeCamera: width and height must be positive");
   if (!(camera.fx > 0.0) || !(camera.fy > 0.0)) throw InvalidArgument("PinholeCamera: fx and fy must be positive");
+  if (camera.model != vision::DistortionModel::kNone) {
+    throw InvalidArgument("PinholeCamera: the renderer draws undistorted cameras only (model " +
+                          vision::toString(camera.model) + ")");
+  }
 }
 
 /// Sample grid of a camera at ss x its resolution. Sample (x, y) sits at pixel
@@ -208,7 +212,11 @@ cv::Mat Renderer::renderDepth(const Se3& T_world_cam, const PinholeCamera& camer
 
 std::optional<Eigen::Vector3d> Renderer::castRay(const Se3& T_world_cam, const PinholeCamera& camera,
                                                  const Eigen::Vector2d& pixel) const {
-  const Eigen::Vector3d direction_world = T_world_cam.rotation() * camera.backproject(pixel);
+  validate(camera);
+  // Ray through the pixel, scaled to z = 1: (x, y, 1) with (x, y) = ((u - cx) / fx, (v - cy) / fy).
+  const std::optional<Eigen::Vector2d> xy = vision::CameraModel(camera).pixelToNormalized(pixel);
+  if (!xy) return std::nullopt;
+  const Eigen::Vector3d direction_world = T_world_cam.rotation() * xy->homogeneous();
   const auto hit = world_->intersect(T_world_cam.translation(), direction_world);
   if (!hit) return std::nullopt;
   return T_world_cam.translation() + hit->distance_m * direction_world.normalized();

@@ -1,17 +1,19 @@
 #pragma once
-// Deterministic random numbers for the dataset generator: identical bytes on every platform and
-// standard library (std:: distributions are not, so none is used here).
+// Deterministic random numbers for the dataset generator and the world builder: identical bytes on
+// every platform and standard library (std:: distributions are not, so none is used here).
 //
 //   nextU64: splitmix64 (Steele, Lea, Flood 2014): state += 0x9e3779b97f4a7c15, then the
 //            mix x ^= x >> 30; x *= 0xbf58476d1ce4e5b9; x ^= x >> 27; x *= 0x94d049bb133111eb;
 //            x ^= x >> 31.
-//   uniform: the top 53 bits of nextU64 times 2^-53, in [0, 1).
+//   uniform: the top 53 bits of nextU64 times 2^-53, in [0, 1) (exact in double).
 //   normal:  Box-Muller, sqrt(-2 ln(1 - u1)) cos(2 pi u2); one normal per call (the sine half is
 //            discarded so the stream position does not depend on a cached value).
 
 #include <cmath>
 #include <cstdint>
 #include <string_view>
+
+#include "walkvio/core/math.hpp"
 
 namespace walkvio::sim {
 
@@ -49,13 +51,29 @@ class Rng {
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(nextU64() >> 11) * 0x1.0p-53; }
 
+  /// Uniform in [lo, hi).
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+  /// Integer in [lo, hi] (inclusive); the modulo bias is below 2^-32 for small ranges.
+  int uniformInt(int lo, int hi) {
+    const auto range = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo + 1);
+    return lo + static_cast<int>(nextU64() % range);
+  }
+
+  /// True with probability p.
+  bool bernoulli(double p) { return uniform() < p; }
+
   /// Standard normal (Box-Muller).
   double normal() {
     const double u1 = uniform();
     const double u2 = uniform();
-    constexpr double kTwoPi = 6.283185307179586476925;
+    constexpr double kTwoPi = 2.0 * kPi;
     return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(kTwoPi * u2);
   }
+
+  /// An independent generator for a sub-task (seeded by the next draw), so adding draws in one
+  /// place does not shift the others.
+  Rng fork() { return Rng(nextU64()); }
 
  private:
   std::uint64_t state_;

@@ -42,7 +42,7 @@ class Canvas {
   }
 
   /// Adds uniform noise in [-amplitude, amplitude] to every texel.
-  void addNoise(int amplitude, WorldRng& rng) {
+  void addNoise(int amplitude, Rng& rng) {
     for (auto& texel : texels_) texel = clampGrey(int{texel} + rng.uniformInt(-amplitude, amplitude));
   }
 
@@ -62,7 +62,7 @@ class Canvas {
 
 // Bricks: rows of height n/rows, bricks of twice that length, every other row shifted by half a
 // brick; each brick gets its own grey around a base, mortar is one grey.
-Texture makeBricks(int size_log2, WorldRng& rng) {
+Texture makeBricks(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   const int rows = rng.bernoulli(0.5) ? 8 : 16;
@@ -84,7 +84,7 @@ Texture makeBricks(int size_log2, WorldRng& rng) {
 }
 
 // Checkerboard: cells x cells squares alternating between a dark and a light range of greys.
-Texture makeChecker(int size_log2, WorldRng& rng) {
+Texture makeChecker(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   const int cells = rng.bernoulli(0.5) ? 8 : 16;
@@ -99,7 +99,7 @@ Texture makeChecker(int size_log2, WorldRng& rng) {
 }
 
 // Random dark or light rectangles over a random background; later ones cover earlier ones.
-Texture makeRectangles(int size_log2, WorldRng& rng) {
+Texture makeRectangles(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   canvas.fill(rng.uniformInt(60, 190));
@@ -117,7 +117,7 @@ Texture makeRectangles(int size_log2, WorldRng& rng) {
 
 // Poster: light paper, dark frame, a row of title blocks, a picture of blocks and discs, and lines
 // of "words" (short dark blocks).
-Texture makePoster(int size_log2, WorldRng& rng) {
+Texture makePoster(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   const int paper = rng.uniformInt(195, 240);
@@ -165,7 +165,7 @@ Texture makePoster(int size_log2, WorldRng& rng) {
 }
 
 // Paving: tiles x tiles square tiles with grout joints; a third of the tiles are split in two.
-Texture makeTiles(int size_log2, WorldRng& rng) {
+Texture makeTiles(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   const int tiles = rng.bernoulli(0.5) ? 4 : 8;
@@ -192,7 +192,7 @@ Texture makeTiles(int size_log2, WorldRng& rng) {
 }
 
 // Cobbles: stones of a few centimetres (discs and blocks) scattered densely on a bed.
-Texture makeCobbles(int size_log2, WorldRng& rng) {
+Texture makeCobbles(int size_log2, Rng& rng) {
   Canvas canvas(size_log2);
   const int n = canvas.size();
   canvas.fill(rng.uniformInt(85, 130));
@@ -215,7 +215,7 @@ Texture makeCobbles(int size_log2, WorldRng& rng) {
 
 }  // namespace
 
-Texture makePatternTexture(PatternKind kind, int size_log2, WorldRng& rng) {
+Texture makePatternTexture(PatternKind kind, int size_log2, Rng& rng) {
   if (size_log2 < 5 || size_log2 > 12) {
     throw InvalidArgument("makePatternTexture: size_log2 must be in [5, 12], got " + std::to_string(size_log2));
   }

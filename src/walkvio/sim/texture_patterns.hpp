@@ -2,12 +2,12 @@
 // Procedural, tileable grey patterns for the simulated courtyard: corner-rich wall textures
 // (bricks, checkerboards, random rectangles, posters) and ground textures (paving tiles, cobbles).
 // Every pattern is drawn with integer texel rectangles and discs that wrap around the borders, so
-// the texture tiles seamlessly; all randomness comes from the WorldRng passed in.
+// the texture tiles seamlessly; all randomness comes from the Rng passed in.
 
 #include <cstdint>
 
+#include "walkvio/sim/rng.hpp"
 #include "walkvio/sim/texture.hpp"
-#include "walkvio/sim/world_rng.hpp"
 
 namespace walkvio::sim {
 
@@ -21,6 +21,6 @@ enum class PatternKind : std::uint8_t {
 };
 
 /// Draws one texture of 2^size_log2 texels per side (size_log2 in [5, 12]).
-Texture makePatternTexture(PatternKind kind, int size_log2, WorldRng& rng);
+Texture makePatternTexture(PatternKind kind, int size_log2, Rng& rng);
 
 }  // namespace walkvio::sim

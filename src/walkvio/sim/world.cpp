@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/sim/rng.hpp"
 #include "walkvio/sim/texture_patterns.hpp"
-#include "walkvio/sim/world_rng.hpp"
 
 // Random draws are sequenced through named variables (argument evaluation order is unspecified),
 // and every part of the world draws from its own forked generator.
@@ -43,10 +43,10 @@ double tileSizeM(PatternKind kind) {
 /// All textures of the world: texture_variants of each pattern kind.
 class TextureBank {
  public:
-  TextureBank(const WorldConfig& config, WorldRng& rng) : config_(config) {
+  TextureBank(const WorldConfig& config, Rng& rng) : config_(config) {
     for (const PatternKind kind : kAllKinds) {
       for (int v = 0; v < config.texture_variants; ++v) {
-        WorldRng texture_rng = rng.fork();
+        Rng texture_rng = rng.fork();
         textures_.push_back(makePatternTexture(kind, config.texture_size_log2, texture_rng));
       }
     }
@@ -54,7 +54,7 @@ class TextureBank {
 
   /// Gives quad a random variant of one of the kinds, at the kind's physical scale times
   /// scale, with a random texel offset so repeated textures do not line up.
-  void apply(std::initializer_list<PatternKind> kinds, WorldRng& rng, Quad& quad, double scale = 1.0) const {
+  void apply(std::initializer_list<PatternKind> kinds, Rng& rng, Quad& quad, double scale = 1.0) const {
     const int pick = rng.uniformInt(0, static_cast<int>(kinds.size()) - 1);
     const PatternKind kind = *(kinds.begin() + pick);
     const int variant = rng.uniformInt(0, config_.texture_variants - 1);
@@ -67,7 +67,7 @@ class TextureBank {
   }
 
   /// A poster: one repeat of a poster texture exactly covers a quad of side side_m.
-  void applyPoster(double side_m, WorldRng& rng, Quad& quad) const {
+  void applyPoster(double side_m, Rng& rng, Quad& quad) const {
     const int variant = rng.uniformInt(0, config_.texture_variants - 1);
     quad.texture = static_cast<int>(kindIndex(PatternKind::kPoster)) * config_.texture_variants + variant;
     quad.texels_per_m = static_cast<double>(1 << config_.texture_size_log2) / side_m;
@@ -109,9 +109,9 @@ bool overlaps(const std::vector<Footprint>& placed, const Footprint& candidate, 
 
 class Builder {
  public:
-  Builder(const WorldConfig& config, WorldRng& rng) : config_(config), bank_(config, rng) {}
+  Builder(const WorldConfig& config, Rng& rng) : config_(config), bank_(config, rng) {}
 
-  void addGround(WorldRng& rng) {
+  void addGround(Rng& rng) {
     const double l = config_.yard_half_size_m;
     Quad ground;
     ground.corner_world = Eigen::Vector3d(-l, -l, 0.0);
@@ -147,7 +147,7 @@ class Builder {
   /// Which of the cells x cells ground cells stay plain (row-major by x index). Stratified over
   /// 2x2 blocks: a block of m cells gets floor(f m + uniform) plain cells, so the plain fraction
   /// is f on average and plain regions stay small enough that texture is always near.
-  std::vector<bool> plainCells(int cells, WorldRng& rng) const {
+  std::vector<bool> plainCells(int cells, Rng& rng) const {
     std::vector<bool> plain(static_cast<std::size_t>(cells * cells), false);
     for (int bi = 0; bi < cells; bi += 2) {
       for (int bj = 0; bj < cells; bj += 2) {
@@ -168,7 +168,7 @@ class Builder {
     return plain;
   }
 
-  void addWalls(WorldRng& rng) {
+  void addWalls(Rng& rng) {
     const double l = config_.yard_half_size_m;
     const double h = config_.wall_height_m;
     const std::array<Eigen::Vector3d, 4> inward = {-Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(),
@@ -205,7 +205,7 @@ class Builder {
   /// Box with footprint half sizes (hx, hy) around centre (x, y), rotated by yaw, of the given
   /// height: four side faces and the top, textured at scale times the patterns' wall scale.
   void addBox(const Eigen::Vector2d& centre, double yaw, double hx, double hy, double height,
-              std::initializer_list<PatternKind> kinds, double scale, WorldRng& rng) {
+              std::initializer_list<PatternKind> kinds, double scale, Rng& rng) {
     const Eigen::Vector3d ax(std::cos(yaw), std::sin(yaw), 0.0);
     const Eigen::Vector3d ay(-std::sin(yaw), std::cos(yaw), 0.0);
     const Eigen::Vector3d c(centre.x(), centre.y(), 0.0);
@@ -232,7 +232,7 @@ class Builder {
 
   /// Wall segments just outside the path area next to each corner of the square path: the
   /// robot turns close to them.
-  void addCornerWalls(WorldRng& rng) {
+  void addCornerWalls(Rng& rng) {
     const double c = config_.square_path_corner_m;
     constexpr double kThicknessM = 0.2;
     for (const double sx : {1.0, -1.0}) {
@@ -259,7 +259,7 @@ class Builder {
   }
 
   /// Boxes (pillar = false) or pillars in the ring between the path area and the walls.
-  void addObstacles(int count, bool pillar, WorldRng& rng) {
+  void addObstacles(int count, bool pillar, Rng& rng) {
     const double l = config_.yard_half_size_m;
     for (int i = 0; i < count; ++i) {
       for (int attempt = 0; attempt < 200; ++attempt) {
@@ -320,13 +320,13 @@ World::World(const WorldConfig& config, std::uint64_t seed, std::vector<Quad> qu
 
 World World::generate(const WorldConfig& config, std::uint64_t seed) {
   validate(config);
-  WorldRng rng(seed);
-  WorldRng texture_rng = rng.fork();
-  WorldRng ground_rng = rng.fork();
-  WorldRng wall_rng = rng.fork();
-  WorldRng corner_rng = rng.fork();
-  WorldRng box_rng = rng.fork();
-  WorldRng pillar_rng = rng.fork();
+  Rng rng(seed);
+  Rng texture_rng = rng.fork();
+  Rng ground_rng = rng.fork();
+  Rng wall_rng = rng.fork();
+  Rng corner_rng = rng.fork();
+  Rng box_rng = rng.fork();
+  Rng pillar_rng = rng.fork();
   Builder builder(config, texture_rng);
   builder.addGround(ground_rng);
   builder.addWalls(wall_rng);

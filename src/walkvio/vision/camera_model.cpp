@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "walkvio/core/errors.hpp"
+#include "walkvio/core/math.hpp"
 
 namespace walkvio::vision {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kUndistortTolerancePx = 1e-9;  // required residual of the inverse
 constexpr int kMaxNewtonIterations = 50;
 constexpr double kSmallRadius = 1e-6;  // below: Taylor expansion of theta_d / r
