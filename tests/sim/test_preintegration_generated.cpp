@@ -1,4 +1,4 @@
-// IMU preintegration on a generated walk (issue 5): noise-free samples from the simulator,
+// IMU preintegration on a generated walk: noise-free samples from the simulator,
 // preintegrated over 1 s, match the ground-truth relative motion.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-# Dataset generator (design section 8): world, renderer, robot motion and sensor models.
+# Dataset generator: world, renderer, robot motion and sensor models.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 set(WALKVIO_SIM_SOURCES

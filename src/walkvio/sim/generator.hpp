@@ -1,5 +1,5 @@
 #pragma once
-// The quadruped dataset generator (issue 3, design section 8): builds the robot model, the
+// The quadruped dataset generator: builds the robot model, the
 // walking motion along the path, the textured world with its renderer and the sensor models from
 // one GeneratorConfig, and hands out the run's measurements as a time-ordered SimStream.
 // One uint64 seed fixes every byte: each part draws from its own stream deriveSeed(seed, name)

@@ -1,5 +1,5 @@
 #pragma once
-// Planar reference paths of the simulated datasets (design section 8), parametrized by arc
+// Planar reference paths of the simulated datasets, parametrized by arc
 // length s [m]. A lap is a list of curvature segments; on each, the curvature blends from
 // kappa_start to kappa_end by a quintic smootherstep S(u), u = (s - s_seg) / L_seg:
 //

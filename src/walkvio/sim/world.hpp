@@ -1,5 +1,5 @@
 #pragma once
-// The simulated courtyard (design section 8): a square yard enclosed by textured walls, with boxes
+// The simulated courtyard: a square yard enclosed by textured walls, with boxes
 // and pillars between the walls and the robot's path area, a plain ground with textured patches,
 // and open sky above the walls. Everything is a planar textured rectangle (Quad) in the world
 // frame (z up, ground at z = 0). The robot's paths (square of side 6 m, circle of radius 3.8 m,
