@@ -1,4 +1,4 @@
-# Dataset generator (design section 8): world, renderer, robot motion and sensor models.
+# Dataset generator: world, renderer, robot motion and sensor models.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 set(WALKVIO_SIM_SOURCES
@@ -24,7 +24,7 @@ set(WALKVIO_SIM_SOURCES
   sim_stream.cpp
 )
 
-set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core Eigen3::Eigen ${OpenCV_LIBS})
+set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core walkvio::vision Eigen3::Eigen ${OpenCV_LIBS})
 if(TARGET walkvio_legs)
   list(APPEND WALKVIO_SIM_PUBLIC_DEPS walkvio::legs)
 endif()
