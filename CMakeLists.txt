@@ -28,9 +28,9 @@ if(WALKVIO_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# Library modules, in dependency order (design section 3). A module folder that
+# Library modules, in dependency order (docs/layers.md). A module folder that
 # does not exist yet is skipped so the build order of the issues can be followed.
-set(WALKVIO_MODULES core imu vision legs sim eval estimator io ros)
+set(WALKVIO_MODULES core io imu vision legs sim eval estimator odometry ros)
 foreach(module ${WALKVIO_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)
     add_subdirectory(src/walkvio/${module})

@@ -8,25 +8,25 @@ configure_file(bench_plots_script.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/bench_plots_script.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS bench_plots.py)
 
-add_executable(walkvio main.cpp cmd_eval.cpp cmd_sim.cpp cmd_run.cpp cmd_bench.cpp run_stats.cpp
+add_executable(walkvio main.cpp cmd_eval.cpp cmd_sim.cpp cmd_run.cpp cmd_bench.cpp
   sim_sequence.cpp bench_runner.cpp bench_aggregate.cpp bench_report.cpp bench_json.cpp
   bench_plots.cpp)
 target_include_directories(walkvio PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(walkvio PRIVATE
-  walkvio::core walkvio::eval walkvio::io walkvio::sim walkvio::estimator
+  walkvio::core walkvio::eval walkvio::io walkvio::sim walkvio::estimator walkvio::odometry
   CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(walkvio PRIVATE WALKVIO_VERSION="${PROJECT_VERSION}"
   WALKVIO_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 walkvio_target_settings(walkvio)
 
-# ROS1 (issue 10, docs/ros.md): bag input for `walkvio run`, `walkvio convert`, `sim --bag`, and
+# ROS1 (docs/ros.md): bag input for `walkvio run`, `walkvio convert`, `sim --bag`, and
 # the walkvio_node executable.
 if(WALKVIO_WITH_ROS AND TARGET walkvio_ros)  # (a build dir whose WALKVIO_MODULES lacks ros: off)
-  target_sources(walkvio PRIVATE cmd_convert.cpp ros_sources.cpp)
+  target_sources(walkvio PRIVATE cmd_convert.cpp)
   target_link_libraries(walkvio PRIVATE walkvio::ros)
   target_compile_definitions(walkvio PRIVATE WALKVIO_WITH_ROS=1)
   add_executable(walkvio_node ros_node.cpp)
-  target_link_libraries(walkvio_node PRIVATE walkvio::ros walkvio::io walkvio::core)
+  target_link_libraries(walkvio_node PRIVATE walkvio::ros walkvio::odometry walkvio::io walkvio::core)
   target_compile_definitions(walkvio_node PRIVATE WALKVIO_DATA_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
   walkvio_target_settings(walkvio_node)
   # A ROS package folder for roslaunch/rosrun: ROS_PACKAGE_PATH=<build>/ros_package.

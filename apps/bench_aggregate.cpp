@@ -201,7 +201,7 @@ std::vector<ModeTiming> computeTiming(const BenchConfig& config,
       t.wall_s += r.wall_s;
       const double rtf = r.wall_s > 0.0 ? r.data_s / r.wall_s : 0.0;
       t.min_real_time_factor = t.runs == 1 ? rtf : std::min(t.min_real_time_factor, rtf);
-      for (const estimator::PipelineFrame& f : r.frames) {
+      for (const odometry::PipelineFrame& f : r.frames) {
         frontend.push_back(f.frontend_ms);
         total.push_back(f.total_ms);
         if (f.result.status == estimator::EstimatorStatus::kInitializing) continue;

@@ -85,7 +85,7 @@ nlohmann::json gammaData(const BenchConfig& config, const std::vector<BenchRun>&
     if (r == nullptr || r->frames.empty()) continue;
     nlohmann::json t = nlohmann::json::array(), eig = nlohmann::json::array();
     const TimeNs t0 = r->frames.front().result.t_ns;
-    for (const estimator::PipelineFrame& f : r->frames) {
+    for (const odometry::PipelineFrame& f : r->frames) {
       if (f.result.status != estimator::EstimatorStatus::kTracking) continue;
       t.push_back(nsToSeconds(f.result.t_ns - t0));
       const Eigen::Vector3d& l = f.result.gamma_eigenvalues;

@@ -18,8 +18,8 @@
 #include <utility>
 #include <vector>
 
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 
 namespace walkvio::apps {
 
@@ -59,7 +59,7 @@ struct BenchRun {
   double wall_s = 0.0;  ///< estimator wall time
   double data_s = 0.0;  ///< duration of the data processed
   int resets = 0;
-  std::vector<estimator::PipelineFrame> frames;
+  std::vector<odometry::PipelineFrame> frames;
 };
 
 /// Mean, sample std (ddof = 1; 0 for one value), min and max; NaN with n = 0 when empty.

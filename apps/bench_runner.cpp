@@ -10,13 +10,13 @@
 #include <thread>
 
 #include "command.hpp"
-#include "run_stats.hpp"
+#include "walkvio/odometry/run_stats.hpp"
 #include "sim_sequence.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/stopwatch.hpp"
 #include "walkvio/eval/report.hpp"
-#include "walkvio/io/run_dataset.hpp"
 #include "walkvio/io/trajectory_io.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 
 namespace walkvio::apps {
 namespace {
@@ -145,12 +145,12 @@ class Runner {
     std::string stage = "run";
     try {
       fs::create_directories(out_ / run_dir);
-      io::RunRequest request;
+      odometry::RunRequest request;
       request.dataset = data_dir.string();
-      request.mode = io::runModeFromString(run.mode);
+      request.mode = odometry::runModeFromString(run.mode);
       request.config = config_.estimator_config;
       request.data_dir = dataDir().string();
-      io::RunOutput output = io::runDataset(request);
+      odometry::RunOutput output = odometry::runDataset(request);
       io::writeTumTrajectory((out_ / run.trajectory).string(), output.trajectory);
       writeText(out_ / run.stats_json, runStatsJson(request, output).dump() + "\n");
       run.wall_s = output.wall_s;

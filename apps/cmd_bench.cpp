@@ -15,7 +15,7 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/stopwatch.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 
 namespace walkvio::apps {
 namespace {
@@ -39,7 +39,7 @@ std::vector<std::string> parseModes(const std::string& text) {
   std::stringstream ss(text);
   for (std::string m; std::getline(ss, m, ',');) {
     if (m.empty()) continue;
-    io::runModeFromString(m);  // throws InvalidArgument naming the valid modes
+    odometry::runModeFromString(m);  // throws InvalidArgument naming the valid modes
     if (std::find(modes.begin(), modes.end(), m) != modes.end()) {
       throw InvalidArgument("--modes: '" + m + "' given twice");
     }

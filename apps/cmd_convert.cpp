@@ -1,10 +1,10 @@
-// walkvio convert: dataset folder <-> rosbag (issue 10, docs/ros.md); the direction comes from
+// walkvio convert: dataset folder <-> rosbag (docs/ros.md); the direction comes from
 // which side ends in .bag.
 #include <memory>
 
 #include "command.hpp"
-#include "ros_sources.hpp"
 #include "walkvio/core/errors.hpp"
+#include "walkvio/ros/bag_dataset.hpp"
 
 namespace walkvio::apps {
 
@@ -15,22 +15,23 @@ struct ConvertArgs {
   std::string out;
   std::string ros_config;
   std::string robot;
-  BagWriteArgs write;
+  ros::FolderToBagOptions write;
 };
 
 int runConvert(const ConvertArgs& a) {
-  const bool in_bag = isBagPath(a.in);
-  const bool out_bag = isBagPath(a.out);
+  const bool in_bag = ros::isBagPath(a.in);
+  const bool out_bag = ros::isBagPath(a.out);
   if (in_bag == out_bag) {
     throw InvalidArgument("convert: exactly one of --in and --out must be a .bag (got " + a.in +
                           " and " + a.out + ")");
   }
   if (out_bag) {
-    BagWriteArgs write = a.write;
+    ros::FolderToBagOptions write = a.write;
     write.robot_config = a.robot;
-    folderToBag(a.in, a.out, write);
+    write.data_dir = dataDir().string();
+    ros::folderToBag(a.in, a.out, write);
   } else {
-    bagToFolder(a.in, a.out, a.ros_config, a.robot);
+    ros::bagToFolder(a.in, a.out, a.ros_config, a.robot, dataDir().string());
   }
   return 0;
 }

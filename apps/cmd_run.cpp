@@ -7,13 +7,13 @@
 #include <memory>
 
 #include "command.hpp"
-#include "run_stats.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/io/run_dataset.hpp"
 #include "walkvio/io/trajectory_io.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
+#include "walkvio/odometry/run_stats.hpp"
 #ifdef WALKVIO_WITH_ROS
-#include "ros_sources.hpp"
+#include "walkvio/ros/bag_dataset.hpp"
 #endif
 
 namespace walkvio::apps {
@@ -58,9 +58,9 @@ class Progress {
 };
 
 int runDataset(const RunArgs& args) {
-  io::RunRequest request;
+  odometry::RunRequest request;
   request.dataset = args.dataset;
-  request.mode = io::runModeFromString(args.mode);
+  request.mode = odometry::runModeFromString(args.mode);
   request.config = args.config;
   request.robot_config = args.robot;
   request.data_dir = dataDir().string();
@@ -68,20 +68,21 @@ int runDataset(const RunArgs& args) {
   request.threaded = args.threaded;
   request.prefetch_frames = static_cast<std::size_t>(args.prefetch);
   Progress progress;
-  MemoryTrace memory;  // RSS after each frame fed (on_progress is called once per frame)
+  odometry::MemoryTrace memory;  // RSS after each frame fed (on_progress is called once per frame)
   request.on_progress = [&progress, &memory](double fraction) {
     progress.update(fraction);
-    if (const auto rss = residentSetSizeMb()) memory.rss_mb_per_frame.push_back(*rss);
+    if (const auto rss = odometry::residentSetSizeMb()) memory.rss_mb_per_frame.push_back(*rss);
   };
   const bool bag = std::filesystem::path(args.dataset).extension() == ".bag";
 #ifdef WALKVIO_WITH_ROS
-  const io::RunOutput output = bag ? runBag(request, args.ros_config) : io::runDataset(request);
+  const odometry::RunOutput output =
+      bag ? ros::runBag(request, args.ros_config) : odometry::runDataset(request);
 #else
   if (bag) throw InvalidArgument(args.dataset + ": bags need a build with WALKVIO_WITH_ROS=ON");
-  const io::RunOutput output = io::runDataset(request);
+  const odometry::RunOutput output = odometry::runDataset(request);
 #endif
   progress.done();
-  memory.rss_mb_final = residentSetSizeMb();
+  memory.rss_mb_final = odometry::residentSetSizeMb();
   io::writeTumTrajectory(args.out, output.trajectory);
   log::info("wrote {} poses to {} ({} frames, {:.1f} s of data in {:.1f} s, {} resets)",
             output.trajectory.size(), args.out, output.frames.size(), output.data_s, output.wall_s,
@@ -89,7 +90,7 @@ int runDataset(const RunArgs& args) {
   if (!args.stats.empty()) {
     std::ofstream out(args.stats);
     if (!out) throw Error(args.stats + ": cannot open for writing");
-    out << runStatsJson(request, output, &memory).dump(1) << "\n";
+    out << odometry::runStatsJson(request, output, &memory).dump(1) << "\n";
   }
   return 0;
 }

@@ -11,7 +11,7 @@
 #include "command.hpp"
 #include "sim_sequence.hpp"
 #ifdef WALKVIO_WITH_ROS
-#include "ros_sources.hpp"
+#include "walkvio/ros/bag_dataset.hpp"
 #endif
 
 namespace walkvio::apps {
@@ -40,7 +40,11 @@ std::function<void(double)> progressPrinter() {
 int runSim(const SimOptions& o, [[maybe_unused]] const std::string& bag) {
   simulateSequence(o, progressPrinter());
 #ifdef WALKVIO_WITH_ROS
-  if (!bag.empty()) folderToBag(o.out, bag, BagWriteArgs{});
+  if (!bag.empty()) {
+    ros::FolderToBagOptions options;
+    options.data_dir = dataDir().string();
+    ros::folderToBag(o.out, bag, options);
+  }
 #endif
   return 0;
 }

@@ -7,9 +7,6 @@
 #include <vector>
 
 #include "command.hpp"
-#ifdef WALKVIO_WITH_ROS
-#include "ros_sources.hpp"
-#endif
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
 

@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     pnh.param("publish_tracking_image", settings.publish_tracking_image, true);
     const char* data_dir = std::getenv("WALKVIO_DATA_DIR");
     settings.run.data_dir = data_dir ? data_dir : WALKVIO_DATA_DIR_DEFAULT;
-    settings.run.mode = walkvio::io::runModeFromString(mode);
+    settings.run.mode = walkvio::odometry::runModeFromString(mode);
     settings.ros = walkvio::ros::loadRosConfig(ros_config);
     walkvio::ros::VioNode node(nh, pnh, std::move(settings));
     ::ros::spin();

@@ -7,10 +7,10 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/stopwatch.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
-#include "walkvio/io/sim_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
+#include "walkvio/sim/sim_config_yaml.hpp"
 
 namespace walkvio::apps {
 namespace {
@@ -42,7 +42,7 @@ void prepareOutput(const fs::path& out, bool force) {
 
 }  // namespace
 
-io::DatasetWriteSummary simulateSequence(const SimOptions& o,
+sim::DatasetWriteSummary simulateSequence(const SimOptions& o,
                                          const std::function<void(double)>& progress) {
   const Stopwatch stopwatch;
   sim::GeneratorConfig c;
@@ -51,17 +51,17 @@ io::DatasetWriteSummary simulateSequence(const SimOptions& o,
   c.path.shape = sim::parsePathShape(o.path);
   c.path.speed_m_s = o.speed;
 
-  std::vector<io::SourceFile> sources;
+  std::vector<sim::SourceFile> sources;
   const fs::path motion_file = resolve(o.motion, "config/sim", "motion_");
-  c.motion = io::loadMotionProfile(motion_file.string());
+  c.motion = sim::loadMotionProfile(motion_file.string());
   c.motion_name = o.motion;
   sources.push_back({"motion_profile", motion_file.string()});
   const fs::path robot_file = resolve(o.robot, "config/robots", "");
-  c.robot = io::loadRobotConfig(robot_file.string());
+  c.robot = odometry::loadRobotConfig(robot_file.string());
   c.robot_name = o.robot;
   sources.push_back({"robot", robot_file.string()});
   if (!o.config.empty()) {
-    c.sensors = io::loadSensorConfig(o.config);
+    c.sensors = sim::loadSensorConfig(o.config);
     sources.push_back({"sensors", o.config});
   }
   if (o.noise_free) c.sensors = sim::noiseFree(c.sensors);
@@ -75,11 +75,11 @@ io::DatasetWriteSummary simulateSequence(const SimOptions& o,
   const sim::Generator generator(c);
   log::info("sim: {} s of {} / {} (robot {}, seed {}, {}) -> {}", o.seconds, o.path, o.motion,
             o.robot, o.seed, generator.hasImages() ? "with images" : "no images", out.string());
-  io::DatasetWriteOptions options;
+  sim::DatasetWriteOptions options;
   options.png_compression = o.png_compression;
   options.sources = sources;
   options.progress = progress;
-  const io::DatasetWriteSummary s = io::writeDataset(generator, out, options);
+  const sim::DatasetWriteSummary s = sim::writeDataset(generator, out, options);
   const double wall_s = stopwatch.elapsedS();
   log::info(
       "sim: wrote {} stereo frames, {} IMU, {} joint states, {} ground-truth rows in {:.1f} s",

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "walkvio/io/dataset_writer.hpp"
+#include "walkvio/sim/dataset_writer.hpp"
 
 namespace walkvio::apps {
 
@@ -32,7 +32,7 @@ struct SimOptions {
 /// Generates the sequence into o.out, logging a start and an end line. progress (may be empty)
 /// gets the fraction written, in [0, 1]. Throws InvalidArgument for a bad name or an occupied
 /// folder without force, ConfigError / ParseError for a bad config file.
-io::DatasetWriteSummary simulateSequence(const SimOptions& o,
+sim::DatasetWriteSummary simulateSequence(const SimOptions& o,
                                          const std::function<void(double)>& progress);
 
 }  // namespace walkvio::apps

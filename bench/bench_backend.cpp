@@ -37,10 +37,10 @@
 #include "walkvio/estimator/factors/leg_factor.hpp"
 #include "walkvio/estimator/factors/marginalization.hpp"
 #include "walkvio/estimator/factors/reprojection_factor.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
 
 namespace {
@@ -334,7 +334,7 @@ void BM_MarginalizationPriorEvaluate(benchmark::State& state) {
 BENCHMARK(BM_MarginalizationPriorEvaluate);
 
 const walkvio::legs::LegKinematics& anymal() {
-  static const walkvio::legs::LegKinematics kKinematics(walkvio::io::loadRobotConfig(
+  static const walkvio::legs::LegKinematics kKinematics(walkvio::odometry::loadRobotConfig(
       std::string(WALKVIO_SOURCE_DIR) + "/config/robots/anymal_c.yaml"));
   return kKinematics;
 }
@@ -387,8 +387,8 @@ struct Sequence {
     config.seed = 21;
     config.duration_s = 8.0;
     config.path.shape = walkvio::sim::PathShape::kCircle;
-    config.motion = walkvio::io::loadMotionProfile(src + "/config/sim/motion_small.yaml");
-    config.robot = walkvio::io::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
+    config.motion = walkvio::sim::loadMotionProfile(src + "/config/sim/motion_small.yaml");
+    config.robot = walkvio::odometry::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
     const walkvio::sim::Generator gen(config);
     options.T_body_cam0 = gen.cameraRig().T_body_cam(0);
     options.T_body_cam1 = gen.cameraRig().T_body_cam(1);

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <string>
 
-#include "walkvio/io/dataset_writer.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
+#include "walkvio/sim/dataset_writer.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 #include "walkvio/sim/robot_motion.hpp"
 
 namespace {
@@ -22,8 +22,8 @@ walkvio::sim::GeneratorConfig benchConfig(double seconds, bool images) {
   c.duration_s = seconds;
   c.path.shape = walkvio::sim::PathShape::kSquare;
   c.motion_name = "large";
-  c.motion = walkvio::io::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
-  c.robot = walkvio::io::loadRobotConfig((src / "config/robots/anymal_c.yaml").string());
+  c.motion = walkvio::sim::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
+  c.robot = walkvio::odometry::loadRobotConfig((src / "config/robots/anymal_c.yaml").string());
   c.sensors.camera.enabled = images;
   return c;
 }
@@ -36,7 +36,7 @@ void BM_GenerateSequence(benchmark::State& state) {
   for (auto _ : state) {
     fs::remove_all(out);
     const walkvio::sim::Generator gen(benchConfig(seconds, images));
-    const walkvio::io::DatasetWriteSummary s = walkvio::io::writeDataset(gen, out);
+    const walkvio::sim::DatasetWriteSummary s = walkvio::sim::writeDataset(gen, out);
     benchmark::DoNotOptimize(s.num_imu);
     state.counters["frames"] = static_cast<double>(s.num_frames);
   }
@@ -66,11 +66,11 @@ BENCHMARK(BM_RenderStereoFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_RobotMotionSixtySeconds(benchmark::State& state) {
   const fs::path src(WALKVIO_SOURCE_DIR);
   const walkvio::legs::LegKinematics kin(
-      walkvio::io::loadRobotConfig((src / "config/robots/anymal_c.yaml").string()));
+      walkvio::odometry::loadRobotConfig((src / "config/robots/anymal_c.yaml").string()));
   walkvio::sim::PathConfig path;
   path.shape = walkvio::sim::PathShape::kFigure8;
   const walkvio::sim::MotionProfile profile =
-      walkvio::io::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
+      walkvio::sim::loadMotionProfile((src / "config/sim/motion_large.yaml").string());
   constexpr walkvio::TimeNs kMs = 1'000'000;
   for (auto _ : state) {
     const walkvio::sim::RobotMotion m(path, profile, kin, 60.0, 29);

@@ -20,5 +20,5 @@ add_test(NAME cli_recovery
 set_tests_properties(cli_recovery PROPERTIES TIMEOUT 600 COST 150)
 walkvio_add_test(test_bench_aggregate
   SOURCES test_bench_aggregate.cpp ${PROJECT_SOURCE_DIR}/apps/bench_aggregate.cpp
-  DEPS walkvio::eval walkvio::estimator walkvio::io)
+  DEPS walkvio::eval walkvio::estimator walkvio::odometry)
 target_include_directories(test_bench_aggregate PRIVATE ${PROJECT_SOURCE_DIR}/apps)

@@ -18,20 +18,14 @@ if(TARGET walkvio_eval)
   target_include_directories(test_estimator_synthetic PRIVATE ${PROJECT_SOURCE_DIR}/tests/imu)
 endif()
 
-if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
+if(TARGET walkvio_sim AND TARGET walkvio_odometry AND TARGET walkvio_eval)
   walkvio_add_test(test_estimator_generated
     SOURCES test_estimator_generated.cpp
-    DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval COST 120)
+    DEPS walkvio::estimator walkvio::sim walkvio::odometry walkvio::eval COST 120)
 endif()
 
-if(TARGET walkvio_sim AND TARGET walkvio_io AND TARGET walkvio_eval)
+if(TARGET walkvio_sim AND TARGET walkvio_odometry AND TARGET walkvio_eval)
   walkvio_add_test(test_estimator_legs_generated
     SOURCES test_estimator_legs_generated.cpp
-    DEPS walkvio::estimator walkvio::sim walkvio::io walkvio::eval COST 35)
-endif()
-
-if(TARGET walkvio_sim AND TARGET walkvio_io)
-  walkvio_add_test(test_vio_pipeline_threaded
-    SOURCES test_vio_pipeline_threaded.cpp
-    DEPS walkvio::estimator walkvio::sim walkvio::io COST 90)
+    DEPS walkvio::estimator walkvio::sim walkvio::odometry walkvio::eval COST 35)
 endif()

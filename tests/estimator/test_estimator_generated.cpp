@@ -8,11 +8,11 @@
 #include <functional>
 
 #include "walkvio/core/so3.hpp"
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::estimator {
 namespace {
@@ -39,8 +39,8 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
   config.seed = 3;  // not a benchmark seed
   config.duration_s = 10.0;
   config.path.shape = sim::PathShape::kCircle;
-  config.motion = io::loadMotionProfile(src + "/config/sim/motion_small.yaml");
-  config.robot = io::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
+  config.motion = sim::loadMotionProfile(src + "/config/sim/motion_small.yaml");
+  config.robot = odometry::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
   const sim::Generator gen(config);
 
   EstimatorOptions options;

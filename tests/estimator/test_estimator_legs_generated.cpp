@@ -6,11 +6,11 @@
 
 #include <algorithm>
 
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::estimator {
 namespace {
@@ -40,8 +40,8 @@ LegRun runGenerated(const LegSetup& s) {
   config.seed = 5;  // not a benchmark seed
   config.duration_s = s.seconds;
   config.path.shape = sim::PathShape::kCircle;
-  config.motion = io::loadMotionProfile(src + "/config/sim/motion_" + s.motion + ".yaml");
-  config.robot = io::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
+  config.motion = sim::loadMotionProfile(src + "/config/sim/motion_" + s.motion + ".yaml");
+  config.robot = odometry::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
   config.sensors.camera.enabled = s.images;
   config.slip.enabled = s.slip;
   config.slip.rate_hz = 0.5;

@@ -8,13 +8,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
 # The parsers and the few sources of other modules they call, without the estimator, tracker,
-# generator and renderer that walkvio::io also links: the fuzz build compiles ~25 files, not ~150.
+# generator and renderer that walkvio::odometry and walkvio::sim also link: the fuzz build compiles
+# ~25 files, not ~150.
 set(src ${PROJECT_SOURCE_DIR}/src/walkvio)
 add_library(walkvio_fuzz_parsers STATIC
   ${src}/io/text_table.cpp ${src}/io/imu_csv.cpp ${src}/io/euroc_images.cpp
-  ${src}/io/leg_data.cpp ${src}/io/trajectory_io.cpp ${src}/io/estimator_config.cpp
-  ${src}/io/robot_config_yaml.cpp ${src}/io/camera_yaml.cpp ${src}/io/opencv_yaml.cpp ${src}/io/sim_config_yaml.cpp
-  ${src}/io/motion_profile_yaml.cpp
+  ${src}/io/leg_data.cpp ${src}/io/trajectory_io.cpp ${src}/io/opencv_yaml.cpp
+  ${src}/io/dataset_csv_headers.cpp ${src}/odometry/config_loader.cpp
+  ${src}/odometry/robot_config_yaml.cpp ${src}/odometry/camera_yaml.cpp
+  ${src}/odometry/imu_noise_yaml.cpp ${src}/sim/sim_config_yaml.cpp ${src}/sim/motion_profile_yaml.cpp
   ${src}/vision/camera_model.cpp ${src}/sim/motion_profile.cpp ${src}/sim/sensor_config.cpp
   ${src}/legs/contact_detector.cpp ${src}/estimator/adaptive_weight.cpp)
 target_include_directories(walkvio_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/src)

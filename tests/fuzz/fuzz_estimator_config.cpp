@@ -1,7 +1,7 @@
-// libFuzzer target: `walkvio run --config` files, ours and VINS-Fusion's (io::loadEstimatorConfig).
+// libFuzzer target: `walkvio run --config` files, ours and VINS-Fusion's (odometry::loadConfig).
 #include "fuzz_input.hpp"
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/estimator_config.hpp"
+#include "walkvio/odometry/config_loader.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   walkvio::fuzz::quietLogs();
@@ -11,9 +11,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace walkvio;
   const std::string path = fuzz::writeInput("estimator.yaml", data, size);
-  estimator::EstimatorOptions options;
-  vision::TrackerOptions tracker;
-  legs::ContactOptions contact;
-  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(io::loadEstimatorConfig(path, options, tracker, &contact))
+  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(odometry::loadConfig(path))
   return 0;
 }

@@ -3,9 +3,9 @@
 // that was read either makes a CameraModel or is refused with InvalidArgument.
 #include "fuzz_input.hpp"
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/camera_yaml.hpp"
-#include "walkvio/io/imu_csv.hpp"
 #include "walkvio/io/leg_data.hpp"
+#include "walkvio/odometry/camera_yaml.hpp"
+#include "walkvio/odometry/imu_noise_yaml.hpp"
 
 namespace {
 
@@ -29,9 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string cam = fuzz::writeInput("mav0/cam0/sensor.yaml", data, size);
   const std::string imu = fuzz::writeInput("mav0/imu0/sensor.yaml", data, size);
   fuzz::writeInput("mav0/leg0/sensor.yaml", data, size);
-  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(checkCamera(io::readEurocCameraYaml(cam)))
-  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(checkCamera(io::readVinsCameraYaml(cam)))
-  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(io::readEurocImuNoise(imu))
+  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(checkCamera(odometry::readEurocCameraYaml(cam)))
+  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(checkCamera(odometry::readVinsCameraYaml(cam)))
+  WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(odometry::readEurocImuNoise(imu))
   WALKVIO_FUZZ_EXPECT_INPUT_ERRORS(io::readLegSensorInfo((fuzz::scratchDir() / "mav0").string()))
   return 0;
 }

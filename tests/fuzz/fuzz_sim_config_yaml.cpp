@@ -1,8 +1,8 @@
-// libFuzzer target: the generator's sensor config (io::parseSensorConfig); a config that was read
+// libFuzzer target: the generator's sensor config (sim::parseSensorConfig); a config that was read
 // writes back to YAML that reads to the same text.
 #include "fuzz_input.hpp"
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/sim_config_yaml.hpp"
+#include "walkvio/sim/sim_config_yaml.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   walkvio::fuzz::quietLogs();
@@ -13,9 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace walkvio;
   const std::string text(reinterpret_cast<const char*>(data), size);
   WALKVIO_FUZZ_EXPECT_INPUT_ERRORS({
-    const sim::SensorConfig config = io::parseSensorConfig(text, "sensors.yaml");
-    const std::string yaml = io::sensorConfigYaml(config);
-    fuzz::require(io::sensorConfigYaml(io::parseSensorConfig(yaml, "round trip")) == yaml,
+    const sim::SensorConfig config = sim::parseSensorConfig(text, "sensors.yaml");
+    const std::string yaml = sim::sensorConfigYaml(config);
+    fuzz::require(sim::sensorConfigYaml(sim::parseSensorConfig(yaml, "round trip")) == yaml,
                   "sensor config does not round-trip");
   })
   return 0;

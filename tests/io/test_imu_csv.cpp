@@ -129,17 +129,5 @@ TEST(ReadEurocImu, MalformedNumbersNameFileLineAndColumn) {
   expect("truncated", "1020,0,0\n", "expected 7 columns, found 3");
 }
 
-TEST(ReadEurocImuNoise, AFileThatIsNotAMapIsAParseError) {
-  // Found by fuzzing: a scalar document made yaml-cpp throw BadSubscript out of the reader.
-  const fs::path path = testing::makeTempDir("imu_noise") / "sensor.yaml";
-  std::ofstream(path) << "just a scalar\n";
-  try {
-    readEurocImuNoise(path.string());
-    ADD_FAILURE() << "accepted";
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.file(), path.string());
-  }
-}
-
 }  // namespace
 }  // namespace walkvio::io

@@ -14,9 +14,9 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/imu_csv.hpp"
 #include "walkvio/io/leg_data.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/contact_detector.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 
 namespace walkvio::io {
 namespace {
@@ -436,7 +436,7 @@ TEST(ReadLegDataGo2Fixture, ReadsJointsForcesAndDetectsContacts) {
   const fs::path mav0 = testing::fixturesDir() / "go2_mujoco_sim" / "mav0";
   WALKVIO_REQUIRE_FIXTURE(mav0);
   const legs::RobotConfig robot =
-      loadRobotConfig((fs::path(WALKVIO_SOURCE_DIR) / "config" / "robots" / "go2.yaml").string());
+      odometry::loadRobotConfig((fs::path(WALKVIO_SOURCE_DIR) / "config" / "robots" / "go2.yaml").string());
   LegReadReport report;
   const auto data = readLegData(mav0.string(), robot.joint_order, &report);
   ASSERT_TRUE(data.has_value());
@@ -484,7 +484,7 @@ TEST(ReadLegDataGo2Fixture, KinematicTermAgreesWithTheStanceFeet) {
   const fs::path mav0 = testing::fixturesDir() / "go2_mujoco_sim" / "mav0";
   WALKVIO_REQUIRE_FIXTURE(mav0);
   legs::RobotConfig robot =
-      loadRobotConfig((fs::path(WALKVIO_SOURCE_DIR) / "config" / "robots" / "go2.yaml").string());
+      odometry::loadRobotConfig((fs::path(WALKVIO_SOURCE_DIR) / "config" / "robots" / "go2.yaml").string());
   WALKVIO_REQUIRE_FIXTURE(robot.urdf_path);
   robot.T_body_base = Se3::identity();  // the fixture's IMU signals are those of the base origin
   const legs::LegKinematics kinematics(robot);

@@ -4,9 +4,3 @@ walkvio_add_test(test_legs
   DEPS walkvio::legs)
 target_include_directories(test_legs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-if(TARGET walkvio_io)
-  walkvio_add_test(test_robot_config_yaml
-    SOURCES test_robot_config_yaml.cpp
-    DEPS walkvio::legs walkvio::io)
-  target_include_directories(test_robot_config_yaml PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-endif()

@@ -10,7 +10,7 @@ walkvio_add_test(test_sim
     test_motion_gait.cpp
     test_motion_path.cpp
     test_motion_profile_yaml.cpp
-  DEPS walkvio::sim walkvio::io)
+  DEPS walkvio::sim walkvio::odometry)
 target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 walkvio_add_test(test_sim_sensors
@@ -19,4 +19,4 @@ walkvio_add_test(test_sim_sensors
 
 walkvio_add_test(test_sim_generator
   SOURCES test_generator.cpp test_generator_motion.cpp test_preintegration_generated.cpp
-  DEPS walkvio::sim walkvio::io walkvio::imu opencv_video)
+  DEPS walkvio::sim walkvio::odometry walkvio::imu opencv_video)

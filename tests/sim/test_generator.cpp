@@ -10,8 +10,9 @@
 #include "../support/fixtures.hpp"
 #include "test_generator_support.hpp"
 #include "walkvio/core/so3.hpp"
-#include "walkvio/io/dataset_writer.hpp"
+#include "walkvio/io/dataset_csv_headers.hpp"
 #include "walkvio/io/text_table.hpp"
+#include "walkvio/sim/dataset_writer.hpp"
 
 namespace walkvio::sim {
 namespace {
@@ -219,7 +220,7 @@ class WrittenDataset : public ::testing::Test {
   static fs::path write(const std::string& name, const GeneratorConfig& cfg) {
     const fs::path dir = walkvio::testing::makeTempDir(name);
     const Generator gen(cfg);
-    io::writeDataset(gen, dir);
+    sim::writeDataset(gen, dir);
     return dir;
   }
 };

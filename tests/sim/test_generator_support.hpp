@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <string>
 
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::sim::testing {
 
@@ -21,8 +21,8 @@ inline GeneratorConfig testConfig(const std::string& path, const std::string& mo
   c.path.shape = parsePathShape(path);
   c.motion_name = motion;
   c.motion =
-      io::loadMotionProfile((sourceDir() / "config/sim" / ("motion_" + motion + ".yaml")).string());
-  c.robot = io::loadRobotConfig((sourceDir() / "config/robots/anymal_c.yaml").string());
+      sim::loadMotionProfile((sourceDir() / "config/sim" / ("motion_" + motion + ".yaml")).string());
+  c.robot = odometry::loadRobotConfig((sourceDir() / "config/robots/anymal_c.yaml").string());
   c.sensors.camera.enabled = images;
   return c;
 }

@@ -15,7 +15,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 Se3 anymalBaseBody() {
-  return io::loadRobotConfig(testing::sourcePath("config/robots/anymal_c.yaml"))
+  return odometry::loadRobotConfig(testing::sourcePath("config/robots/anymal_c.yaml"))
       .T_body_base.inverse();
 }
 

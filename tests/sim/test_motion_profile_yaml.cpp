@@ -48,7 +48,7 @@ std::pair<std::string, std::string> configErrorOf(const std::string& text) {
   const std::string path = (dir / "bad_motion.yaml").string();
   std::ofstream(path) << text;
   try {
-    io::loadMotionProfile(path);
+    sim::loadMotionProfile(path);
   } catch (const ConfigError& e) {
     return {e.key(), e.what()};
   }
@@ -86,9 +86,9 @@ TEST(MotionProfileYaml, RejectsBadKeysNamingFileAndKey) {
 }
 
 TEST(MotionProfileYaml, RejectsUnreadableFilesAndSyntax) {
-  EXPECT_THROW(io::loadMotionProfile("/nonexistent/motion.yaml"), ParseError);
+  EXPECT_THROW(sim::loadMotionProfile("/nonexistent/motion.yaml"), ParseError);
   try {
-    io::parseMotionProfile("name: x\ngait: [1, 2\n", "broken.yaml");
+    sim::parseMotionProfile("name: x\ngait: [1, 2\n", "broken.yaml");
     FAIL() << "no ParseError";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "broken.yaml");

@@ -5,10 +5,10 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/sim/motion_profile.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::sim::testing {
 
@@ -18,11 +18,11 @@ inline std::string sourcePath(const std::string& relative) {
 
 /// config/sim/motion_<name>.yaml.
 inline MotionProfile profile(const std::string& name) {
-  return io::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
+  return sim::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
 }
 
 inline legs::LegKinematics anymalC() {
-  return legs::LegKinematics(io::loadRobotConfig(sourcePath("config/robots/anymal_c.yaml")));
+  return legs::LegKinematics(odometry::loadRobotConfig(sourcePath("config/robots/anymal_c.yaml")));
 }
 
 /// (roll, pitch, yaw) of R = Rz(yaw) Ry(pitch) Rx(roll).

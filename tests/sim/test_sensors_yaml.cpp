@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/sim_config_yaml.hpp"
+#include "walkvio/sim/sim_config_yaml.hpp"
 
 namespace walkvio::io {
 namespace {

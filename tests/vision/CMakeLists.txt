@@ -11,10 +11,11 @@ if(TARGET walkvio_sim)
     DEPS walkvio::vision walkvio::sim)
 endif()
 
-# Calibration and image-list readers (io) and tracking on the real EuRoC excerpt.
-if(TARGET walkvio_io)
+# The image-list reader (io) and tracking on the real EuRoC excerpt (its calibration read by
+# odometry's camera_yaml).
+if(TARGET walkvio_odometry)
   walkvio_add_test(test_vision_io
-    SOURCES test_camera_yaml.cpp test_euroc_images.cpp test_tracker_euroc.cpp
-    DEPS walkvio::io walkvio::vision opencv_imgcodecs)
+    SOURCES test_euroc_images.cpp test_tracker_euroc.cpp
+    DEPS walkvio::io walkvio::odometry walkvio::vision opencv_imgcodecs)
   target_include_directories(test_vision_io PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "support/fixtures.hpp"
-#include "walkvio/io/camera_yaml.hpp"
 #include "walkvio/io/euroc_images.hpp"
+#include "walkvio/odometry/camera_yaml.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
 #include "walkvio/vision/stereo_geometry.hpp"
 
@@ -38,8 +38,8 @@ struct EurocResult {
 
 EurocResult runEuroc(const fs::path& dir, const TrackerOptions& options) {
   const fs::path mav0 = dir / "mav0";
-  const CameraCalibration cam0 = io::readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string());
-  const CameraCalibration cam1 = io::readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string());
+  const CameraCalibration cam0 = odometry::readEurocCameraYaml((mav0 / "cam0" / "sensor.yaml").string());
+  const CameraCalibration cam1 = odometry::readEurocCameraYaml((mav0 / "cam1" / "sensor.yaml").string());
   const Se3 T_cam0_cam1 = stereoExtrinsics(*cam0.T_body_cam, *cam1.T_body_cam);
   const Eigen::Matrix3d E = essentialMatrix(T_cam0_cam1.inverse());
   const CameraModel left(cam0.intrinsics), right(cam1.intrinsics);

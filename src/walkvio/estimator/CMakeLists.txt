@@ -15,6 +15,5 @@ walkvio_add_library(estimator
     window_solver.cpp
     estimator.cpp
     estimator_legs.cpp
-    vio_pipeline.cpp
   PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision walkvio::legs Ceres::ceres
   PRIVATE_DEPS ${OpenCV_LIBS})

@@ -6,7 +6,7 @@
 
 #include "walkvio/core/se3.hpp"
 #include "walkvio/estimator/adaptive_weight.hpp"
-#include "walkvio/estimator/window_solver.hpp"
+#include "walkvio/estimator/solver_backend.hpp"
 #include "walkvio/imu/imu_noise.hpp"
 
 namespace walkvio::estimator {

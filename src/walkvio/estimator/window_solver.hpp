@@ -25,12 +25,9 @@
 #include <unordered_map>
 #include <vector>
 
-namespace walkvio::estimator {
+#include "walkvio/estimator/solver_backend.hpp"
 
-enum class WindowSolverBackend {
-  kOwn,    ///< this file's dogleg with the landmark Schur complement
-  kCeres,  ///< Ceres (DENSE_SCHUR, DOGLEG, landmarks eliminated first); needed for bounds
-};
+namespace walkvio::estimator {
 
 struct WindowSolverOptions {
   WindowSolverBackend backend = WindowSolverBackend::kOwn;

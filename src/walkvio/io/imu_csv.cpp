@@ -1,15 +1,11 @@
 #include "walkvio/io/imu_csv.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/io/opencv_yaml.hpp"
 #include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
 
@@ -75,26 +71,6 @@ std::vector<ImuSample> readEurocImu(const std::string& path, ImuReadReport* repo
   }
   r.gaps = warnAboutGaps(samples, lines, path);
   return samples;
-}
-
-std::optional<imu::ImuNoise> readEurocImuNoise(const std::string& path) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  const YAML::Node root = loadOpenCvYaml(path);
-  const auto get = [&](const char* key) {
-    const YAML::Node n = root[key];
-    if (!n) throw ConfigError(path, key, "missing");
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw ConfigError(path, key, "not a number");
-    }
-  };
-  imu::ImuNoise noise;
-  noise.gyro_noise_density = get("gyroscope_noise_density");
-  noise.gyro_random_walk = get("gyroscope_random_walk");
-  noise.accel_noise_density = get("accelerometer_noise_density");
-  noise.accel_random_walk = get("accelerometer_random_walk");
-  return noise;
 }
 
 }  // namespace walkvio::io

@@ -1,14 +1,11 @@
 #pragma once
-// EuRoC IMU data: imu0/data.csv rows "t[ns], w_x, w_y, w_z [rad/s], a_x, a_y, a_z [m/s^2]" and the
-// noise model in imu0/sensor.yaml (Kalibr keys gyroscope_noise_density, gyroscope_random_walk,
-// accelerometer_noise_density, accelerometer_random_walk, rate_hz).
+// EuRoC IMU data: imu0/data.csv rows "t[ns], w_x, w_y, w_z [rad/s], a_x, a_y, a_z [m/s^2]"
+// (the noise model of imu0/sensor.yaml: odometry/imu_noise_yaml.hpp).
 
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "walkvio/core/types.hpp"
-#include "walkvio/imu/imu_noise.hpp"
 
 namespace walkvio::io {
 
@@ -27,9 +24,5 @@ constexpr double kImuGapFactor = 10.0;
 /// skipped, a lone row stamped ahead of the rows that follow it (e.g. +1000 s) is dropped
 /// (stamp_order.hpp). Gaps in the kept stamps are warned about (file, line after the gap, length).
 std::vector<ImuSample> readEurocImu(const std::string& csv_path, ImuReadReport* report = nullptr);
-
-/// The noise densities of a Kalibr/EuRoC imu sensor.yaml; nullopt if the file does not exist.
-/// Throws ConfigError naming file and key for a missing or ill-typed key.
-std::optional<imu::ImuNoise> readEurocImuNoise(const std::string& yaml_path);
 
 }  // namespace walkvio::io

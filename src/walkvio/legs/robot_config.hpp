@@ -1,7 +1,7 @@
 #pragma once
 // Kinematic description of a legged robot for walk-vio: which URDF, which joints form each leg,
 // the order of joint vectors, and where the body (= IMU) frame sits. Plain data; io fills it from
-// YAML (walkvio::io::loadRobotConfig), tests and tools may fill it directly.
+// YAML (walkvio::odometry::loadRobotConfig), tests and tools may fill it directly.
 
 #include <Eigen/Core>
 #include <array>

@@ -1,5 +1,5 @@
-# walkvio::ros: rosbag input/output, message conversions and the ROS1 node (issue 10,
-# docs/ros.md). Built only with WALKVIO_WITH_ROS (cmake/WalkvioRos.cmake); the core modules
+# walkvio::ros: rosbag input/output, message conversions and the ROS1 node (docs/ros.md).
+# Built only with WALKVIO_WITH_ROS (cmake/WalkvioRos.cmake); the core modules
 # know nothing of ROS.
 if(NOT WALKVIO_WITH_ROS)
   return()
@@ -14,6 +14,7 @@ walkvio_add_library(ros
     bag_writer.cpp
     dataset_export.cpp
     vio_node.cpp
-  PUBLIC_DEPS walkvio::core walkvio::io walkvio::estimator walkvio::vision walkvio_ros_deps
+    bag_dataset.cpp
+  PUBLIC_DEPS walkvio::core walkvio::io walkvio::odometry walkvio::estimator walkvio::vision walkvio_ros_deps
     ${OpenCV_LIBS}
   PRIVATE_DEPS yaml-cpp)

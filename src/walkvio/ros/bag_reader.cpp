@@ -9,10 +9,11 @@
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/io/camera_yaml.hpp"
 #include "walkvio/io/imu_csv.hpp"
 #include "walkvio/io/leg_data.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/camera_yaml.hpp"
+#include "walkvio/odometry/imu_noise_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/ros/messages.hpp"
 
 namespace walkvio::ros {
@@ -120,7 +121,7 @@ vision::CameraCalibration cameraFromBagInfo(const rosbag::Bag& bag, const std::s
 }
 
 /// The robot config: --robot, else the ros config's `robot`, else leg0/sensor.yaml's robot_model.
-std::string robotConfigPath(const RosConfig& cfg, const io::SourceOptions& options,
+std::string robotConfigPath(const RosConfig& cfg, const odometry::SourceOptions& options,
                             const io::LegSensorInfo& sensor) {
   if (!options.robot_config.empty()) return options.robot_config;
   const std::string origin = cfg.calibration_dir.empty()
@@ -128,9 +129,9 @@ std::string robotConfigPath(const RosConfig& cfg, const io::SourceOptions& optio
                                  : (fs::path(cfg.calibration_dir) / "leg0" / "sensor.yaml").string();
   if (!cfg.robot.empty()) {
     if (fs::path(cfg.robot).extension() == ".yaml") return cfg.robot;
-    return io::robotConfigPathFor("", cfg.robot, options.data_dir, cfg.path);
+    return odometry::robotConfigPathFor("", cfg.robot, options.data_dir, cfg.path);
   }
-  return io::robotConfigPathFor("", sensor.robot_model, options.data_dir, origin);
+  return odometry::robotConfigPathFor("", sensor.robot_model, options.data_dir, origin);
 }
 
 /// The bag and the cam0/cam1 message pairs of its stereo frames, kept open for lazy decoding.
@@ -166,29 +167,29 @@ std::map<std::string, std::string> bagTopics(const std::string& bag_path) {
   return topicsOf(*openBag(bag_path));
 }
 
-io::MeasurementSource calibrationFromConfig(const RosConfig& cfg, const io::SourceOptions& options) {
-  io::MeasurementSource source;
+odometry::MeasurementSource calibrationFromConfig(const RosConfig& cfg, const odometry::SourceOptions& options) {
+  odometry::MeasurementSource source;
   source.name = cfg.path;
   const fs::path dir(cfg.calibration_dir);
   if (options.cameras && !cfg.calibration_dir.empty() && fs::exists(dir / "cam0" / "sensor.yaml") &&
       fs::exists(dir / "cam1" / "sensor.yaml")) {
-    io::StereoCalibration rig{io::readEurocCameraYaml((dir / "cam0" / "sensor.yaml").string()),
-                              io::readEurocCameraYaml((dir / "cam1" / "sensor.yaml").string())};
+    odometry::StereoCalibration rig{odometry::readEurocCameraYaml((dir / "cam0" / "sensor.yaml").string()),
+                              odometry::readEurocCameraYaml((dir / "cam1" / "sensor.yaml").string())};
     if (!rig.cam0.T_body_cam) throw ConfigError((dir / "cam0" / "sensor.yaml").string(), "T_BS", "missing");
     if (!rig.cam1.T_body_cam) throw ConfigError((dir / "cam1" / "sensor.yaml").string(), "T_BS", "missing");
     source.cameras = std::move(rig);
   }
   if (!cfg.calibration_dir.empty()) {
     source.imu_noise_origin = (dir / "imu0" / "sensor.yaml").string();
-    source.imu_noise = io::readEurocImuNoise(source.imu_noise_origin);
+    source.imu_noise = odometry::readEurocImuNoise(source.imu_noise_origin);
   }
   if (options.legs) {
     const io::LegSensorInfo sensor =
         cfg.calibration_dir.empty() ? io::LegSensorInfo{} : io::readLegSensorInfo(cfg.calibration_dir);
-    io::LegSource legs;
-    legs.robot = io::loadRobotConfig(robotConfigPath(cfg, options, sensor));
+    odometry::LegSource legs;
+    legs.robot = odometry::loadRobotConfig(robotConfigPath(cfg, options, sensor));
     if (!cfg.calibration_dir.empty()) {
-      if (const auto T = io::readBodyTransform((dir / "body.yaml").string(), "T_body_base")) {
+      if (const auto T = odometry::readBodyTransform((dir / "body.yaml").string(), "T_body_base")) {
         legs.robot.T_body_base = *T;
       }
     }
@@ -211,18 +212,18 @@ vision::CameraCalibration cameraFromInfo(const RosConfig& cfg, int cam,
   return c;
 }
 
-io::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
-                              const io::SourceOptions& options) {
+odometry::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
+                              const odometry::SourceOptions& options) {
   std::unique_ptr<rosbag::Bag> bag = openBag(bag_path);
   const std::map<std::string, std::string> topics = topicsOf(*bag);
   if (options.cameras) {
     requireTopic(bag_path, topics, cfg.topics.cam0, {kImage, kCompressed}, "cam0 images");
     requireTopic(bag_path, topics, cfg.topics.cam1, {kImage, kCompressed}, "cam1 images");
   }
-  io::MeasurementSource source = calibrationFromConfig(cfg, options);
+  odometry::MeasurementSource source = calibrationFromConfig(cfg, options);
   source.name = bag_path;
   if (options.cameras && !source.cameras) {
-    source.cameras = io::StereoCalibration{cameraFromBagInfo(*bag, bag_path, cfg, 0, topics),
+    source.cameras = odometry::StereoCalibration{cameraFromBagInfo(*bag, bag_path, cfg, 0, topics),
                                            cameraFromBagInfo(*bag, bag_path, cfg, 1, topics)};
   }
   requireTopic(bag_path, topics, cfg.topics.imu, {"sensor_msgs/Imu"}, "IMU");
@@ -233,7 +234,7 @@ io::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
   if (source.imu.empty()) throw ParseError(bag_path, "topic " + cfg.topics.imu + ": no IMU messages");
 
   if (options.legs) {
-    io::LegSource legs = std::move(*source.legs);
+    odometry::LegSource legs = std::move(*source.legs);
     legs.origin = bag_path + ":" + cfg.topics.joints;
     JointMapper mapper(cfg, legs.robot.joint_order);
     const std::vector<std::string> joint_type{"sensor_msgs/JointState"};
@@ -304,7 +305,7 @@ io::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
     store->bag = std::move(bag);
     source.load_frame = [store](std::size_t k) {
       const auto& [l, r] = store->frames[k];
-      return io::StereoPair{decode(l, store->path), decode(r, store->path)};
+      return odometry::StereoPair{decode(l, store->path), decode(r, store->path)};
     };
   }
   return source;

@@ -1,6 +1,6 @@
 #pragma once
 // A rosbag (format 2.0, uncompressed, bz2 or lz4 chunks) as a measurement source for the run loop
-// (io::runMeasurements), no roscore needed. The ros config names the topics and the JointState
+// (odometry::runMeasurements), no roscore needed. The ros config names the topics and the JointState
 // mapping; the calibration comes from its calibration folder (dataset layout), camera intrinsics
 // from camN_info when that folder has no camN/sensor.yaml (docs/ros.md). Stamps are header stamps;
 // stereo frames pair cam0 and cam1 messages of equal stamps. Images are decoded when the run loop
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "walkvio/core/types.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 #include "walkvio/ros/ros_config.hpp"
 #include "walkvio/vision/camera_model.hpp"
 
@@ -25,7 +25,7 @@ std::map<std::string, std::string> bagTopics(const std::string& bag_path);
 /// calibration folder has camN/sensor.yaml (options.cameras), the IMU noise, and with options.legs
 /// the robot config (--robot, else the config's `robot`, else leg0/sensor.yaml's robot_model),
 /// body.yaml's T_body_base and leg0's encoder noise.
-io::MeasurementSource calibrationFromConfig(const RosConfig& cfg, const io::SourceOptions& options);
+odometry::MeasurementSource calibrationFromConfig(const RosConfig& cfg, const odometry::SourceOptions& options);
 
 /// Camera intrinsics from a CameraInfo message plus the ros config's T_body_camN, for cameras the
 /// calibration folder lacks. Throws ConfigError when T_body_camN is missing.
@@ -36,8 +36,8 @@ vision::CameraCalibration cameraFromInfo(const RosConfig& cfg, int cam,
 /// the wrong message type, an undecodable message or an empty stream; ConfigError for missing
 /// calibration; InvalidArgument naming the bag and topic for JointState entries the mapping does
 /// not find.
-io::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
-                              const io::SourceOptions& options);
+odometry::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
+                              const odometry::SourceOptions& options);
 
 /// The ground truth topic (nav_msgs/Odometry); empty when the config names none or the bag lacks it.
 std::vector<GroundTruthState> readBagGroundTruth(const std::string& bag_path, const RosConfig& cfg);

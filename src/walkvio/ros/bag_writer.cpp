@@ -45,7 +45,7 @@ BagCompression bagCompressionFromString(const std::string& name) {
   throw InvalidArgument("unknown bag compression '" + name + "' (none, bz2, lz4)");
 }
 
-RosConfig rosConfigForWrite(const io::MeasurementSource& source, const BagWriteOptions& options,
+RosConfig rosConfigForWrite(const odometry::MeasurementSource& source, const BagWriteOptions& options,
                             const std::string& calibration_dir) {
   RosConfig cfg = defaultRosConfig();
   if (options.png_images) {
@@ -63,7 +63,7 @@ RosConfig rosConfigForWrite(const io::MeasurementSource& source, const BagWriteO
   return cfg;
 }
 
-void writeBag(const std::string& bag_path, const io::MeasurementSource& source,
+void writeBag(const std::string& bag_path, const odometry::MeasurementSource& source,
               const std::vector<GroundTruthState>& ground_truth, const RosConfig& cfg,
               const BagWriteOptions& options) {
   rosbag::Bag bag;
@@ -86,7 +86,7 @@ void writeBag(const std::string& bag_path, const io::MeasurementSource& source,
   std::vector<Event> events;
   for (std::size_t k = 0; k < source.imu.size(); ++k) events.push_back({source.imu[k].t_ns, Stream::kImu, k});
   if (source.legs) {
-    const io::LegSource& legs = *source.legs;
+    const odometry::LegSource& legs = *source.legs;
     for (std::size_t k = 0; k < legs.joints.size(); ++k) events.push_back({legs.joints[k].t_ns, Stream::kJoints, k});
     for (std::size_t k = 0; k < legs.forces.size(); ++k) events.push_back({legs.forces[k].t_ns, Stream::kForces, k});
     for (std::size_t k = 0; k < legs.contacts.size(); ++k) events.push_back({legs.contacts[k].t_ns, Stream::kContacts, k});
@@ -156,7 +156,7 @@ void writeBag(const std::string& bag_path, const io::MeasurementSource& source,
         break;
       }
       case Stream::kFrame: {
-        const io::StereoPair pair = source.load_frame(ev.index);
+        const odometry::StereoPair pair = source.load_frame(ev.index);
         const cv::Mat* images[2] = {&pair.first, &pair.second};
         for (int cam = 0; cam < 2; ++cam) {
           const std::string frame = "cam" + std::to_string(cam);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "walkvio/core/types.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 #include "walkvio/ros/ros_config.hpp"
 
 namespace walkvio::ros {
@@ -26,12 +26,12 @@ struct BagWriteOptions {
 /// The ros config matching what writeBag writes for `source`: the default topics (image topics
 /// ending in /compressed with png_images), foot force entries for 3D or |f| forces, the given
 /// calibration folder.
-RosConfig rosConfigForWrite(const io::MeasurementSource& source, const BagWriteOptions& options,
+RosConfig rosConfigForWrite(const odometry::MeasurementSource& source, const BagWriteOptions& options,
                             const std::string& calibration_dir);
 
 /// Writes the bag (replacing the file). cfg names the topics and the JointState entries (those of
 /// rosConfigForWrite). Throws Error naming the bag if it cannot be written.
-void writeBag(const std::string& bag_path, const io::MeasurementSource& source,
+void writeBag(const std::string& bag_path, const odometry::MeasurementSource& source,
               const std::vector<GroundTruthState>& ground_truth, const RosConfig& cfg,
               const BagWriteOptions& options);
 

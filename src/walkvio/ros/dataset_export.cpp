@@ -5,7 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/dataset_writer.hpp"
+#include "walkvio/io/dataset_csv_headers.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
 
 namespace walkvio::ros {
@@ -63,7 +63,7 @@ void copyCalibration(const std::string& mav0_dir, const std::string& calib_dir) 
   }
 }
 
-void writeDatasetFolder(const std::string& seq_dir, const io::MeasurementSource& source,
+void writeDatasetFolder(const std::string& seq_dir, const odometry::MeasurementSource& source,
                         const std::vector<GroundTruthState>& ground_truth,
                         const std::string& calibration_dir) {
   const fs::path mav0 = fs::path(seq_dir) / "mav0";
@@ -92,7 +92,7 @@ void writeDatasetFolder(const std::string& seq_dir, const io::MeasurementSource&
     std::string list[2] = {"#timestamp [ns],filename\n", "#timestamp [ns],filename\n"};
     for (int cam = 0; cam < 2; ++cam) fs::create_directories(mav0 / ("cam" + std::to_string(cam)) / "data");
     for (std::size_t k = 0; k < source.frame_stamps.size(); ++k) {
-      const io::StereoPair pair = source.load_frame(k);
+      const odometry::StereoPair pair = source.load_frame(k);
       const std::string name = stamp(source.frame_stamps[k]) + ".png";
       const cv::Mat* images[2] = {&pair.first, &pair.second};
       for (int cam = 0; cam < 2; ++cam) {
@@ -112,7 +112,7 @@ void writeDatasetFolder(const std::string& seq_dir, const io::MeasurementSource&
     }
   }
   if (source.legs) {
-    const io::LegSource& legs = *source.legs;
+    const odometry::LegSource& legs = *source.legs;
     const bool velocities =
         !legs.joints.empty() && legs.joints.front().velocity_rad_s.size() > 0;
     if (velocities) {

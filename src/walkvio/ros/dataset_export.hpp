@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "walkvio/core/types.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 
 namespace walkvio::ros {
 
@@ -20,7 +20,7 @@ void copyCalibration(const std::string& mav0_dir, const std::string& calib_dir);
 /// state_groundtruth_estimate0 (pose and velocity; biases 0) and the sensor files: copied from
 /// calibration_dir where it has them, else written from the source (cameras, IMU noise).
 /// Throws Error naming a file that cannot be written.
-void writeDatasetFolder(const std::string& seq_dir, const io::MeasurementSource& source,
+void writeDatasetFolder(const std::string& seq_dir, const odometry::MeasurementSource& source,
                         const std::vector<GroundTruthState>& ground_truth,
                         const std::string& calibration_dir);
 

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "walkvio/core/errors.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 
 namespace walkvio::ros {
 
@@ -145,8 +145,8 @@ RosConfig loadRosConfig(const std::string& path) {
       }
     }
   }
-  cfg.T_body_cam0 = io::readBodyTransform(path, "T_body_cam0");
-  cfg.T_body_cam1 = io::readBodyTransform(path, "T_body_cam1");
+  cfg.T_body_cam0 = odometry::readBodyTransform(path, "T_body_cam0");
+  cfg.T_body_cam1 = odometry::readBodyTransform(path, "T_body_cam1");
   if (root["robot"]) {
     cfg.robot = r.string(root["robot"], "robot");
     if (cfg.robot.find('/') != std::string::npos || fs::path(cfg.robot).extension() == ".yaml") {

@@ -24,12 +24,12 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 VioNode::VioNode(::ros::NodeHandle& nh, ::ros::NodeHandle& private_nh, NodeSettings settings)
     : settings_(std::move(settings)) {
-  const io::RunMode mode = settings_.run.mode;
-  const bool cameras = mode != io::RunMode::kLegInertial;
+  const odometry::RunMode mode = settings_.run.mode;
+  const bool cameras = mode != odometry::RunMode::kLegInertial;
   if (!cameras) throw InvalidArgument("walkvio_node: mode leg-inertial is not supported live");
-  io::SourceOptions options;
+  odometry::SourceOptions options;
   options.cameras = true;
-  options.legs = io::usesLegs(mode);
+  options.legs = odometry::usesLegs(mode);
   options.robot_config = settings_.run.robot_config;
   options.data_dir = settings_.run.data_dir;
   calibration_ = calibrationFromConfig(settings_.ros, options);
@@ -94,33 +94,33 @@ void VioNode::onCameraInfo(int cam, const sensor_msgs::CameraInfo::ConstPtr& msg
   if (calibration_.cameras || info_[cam]) return;
   info_[cam] = intrinsicsFromCameraInfo(*msg);
   if (info_[0] && info_[1]) {
-    calibration_.cameras = io::StereoCalibration{cameraFromInfo(settings_.ros, 0, *info_[0]),
+    calibration_.cameras = odometry::StereoCalibration{cameraFromInfo(settings_.ros, 0, *info_[0]),
                                                  cameraFromInfo(settings_.ros, 1, *info_[1])};
     start();
   }
 }
 
 void VioNode::start() {
-  setup_ = io::runSetup(calibration_, settings_.run);
-  const estimator::EstimatorOptions& o = setup_.options;
+  config_ = odometry::runConfig(calibration_, settings_.run);
+  const estimator::EstimatorOptions& o = config_.estimator;
   tracker_ = std::make_unique<vision::FeatureTracker>(
-      setup_.tracker_options, vision::CameraModel(calibration_.cameras->cam0.intrinsics),
+      config_.tracker, vision::CameraModel(calibration_.cameras->cam0.intrinsics),
       vision::CameraModel(calibration_.cameras->cam1.intrinsics),
       o.T_body_cam0.inverse() * o.T_body_cam1);
   estimator_ = std::make_unique<estimator::Estimator>(o);
   if (calibration_.legs) {
     estimator_->setLegKinematics(std::make_shared<const legs::LegKinematics>(calibration_.legs->robot));
-    use_flags_ = setup_.contact_options.source == legs::ContactSource::kFlags &&
+    use_flags_ = config_.contact.source == legs::ContactSource::kFlags &&
                  !settings_.ros.topics.contacts.empty();
     if (!use_flags_) {
-      legs::ContactOptions c = setup_.contact_options;
+      legs::ContactOptions c = config_.contact;
       if (c.source == legs::ContactSource::kFlags) c.source = legs::ContactSource::kForce;
       detector_.emplace(c);
     }
   }
   estimator_->setFrameCallback([this](const estimator::FrameResult& r) { publishFrame(r); });
   estimator_->setImuRateCallback([this](const estimator::EstimatorState& s) { publishImuRate(s); });
-  log::info("walkvio_node: running, mode {}", io::toString(settings_.run.mode));
+  log::info("walkvio_node: running, mode {}", odometry::toString(settings_.run.mode));
 }
 
 void VioNode::onImage(int cam, TimeNs t_ns, cv::Mat gray) {
@@ -128,8 +128,8 @@ void VioNode::onImage(int cam, TimeNs t_ns, cv::Mat gray) {
   auto& other = pending_[1 - cam];
   const auto it = other.find(t_ns);
   if (it != other.end()) {
-    io::StereoPair pair = cam == 0 ? io::StereoPair{std::move(gray), std::move(it->second)}
-                                   : io::StereoPair{std::move(it->second), std::move(gray)};
+    odometry::StereoPair pair = cam == 0 ? odometry::StereoPair{std::move(gray), std::move(it->second)}
+                                   : odometry::StereoPair{std::move(it->second), std::move(gray)};
     other.erase(other.begin(), std::next(it));
     mine.erase(mine.begin(), mine.lower_bound(t_ns));
     if (last_fed_ns_ < t_ns) frames_.emplace_back(t_ns, std::move(pair));

@@ -27,8 +27,8 @@
 #include <string>
 
 #include "walkvio/estimator/estimator.hpp"
-#include "walkvio/io/run_dataset.hpp"
 #include "walkvio/legs/contact_detector.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 #include "walkvio/ros/messages.hpp"
 #include "walkvio/ros/ros_config.hpp"
 #include "walkvio/vision/feature_tracker.hpp"
@@ -37,7 +37,7 @@ namespace walkvio::ros {
 
 struct NodeSettings {
   RosConfig ros;
-  io::RunRequest run;  ///< mode, estimator config, robot config, data dir (dataset unused)
+  odometry::RunRequest run;  ///< mode, estimator config, robot config, data dir (dataset unused)
   bool publish_tracking_image = true;
 };
 
@@ -67,8 +67,8 @@ class VioNode {
   void publishImuRate(const estimator::EstimatorState& state);
 
   NodeSettings settings_;
-  io::MeasurementSource calibration_;
-  io::RunSetup setup_;
+  odometry::MeasurementSource calibration_;
+  odometry::Config config_;
   std::optional<JointMapper> mapper_;
   std::optional<legs::ContactDetector> detector_;
   bool use_flags_ = false;
@@ -77,7 +77,7 @@ class VioNode {
   std::optional<vision::CameraIntrinsics> info_[2];
 
   std::map<TimeNs, cv::Mat> pending_[2];  ///< images waiting for their partner
-  std::deque<std::pair<TimeNs, io::StereoPair>> frames_;
+  std::deque<std::pair<TimeNs, odometry::StereoPair>> frames_;
   std::deque<ImuSample> imu_;
   std::deque<JointState> joints_;
   std::deque<ContactState> contacts_;

@@ -1,4 +1,5 @@
-# Dataset generator (design section 8): world, renderer, robot motion and sensor models.
+# Dataset generator: world, renderer, robot motion and sensor models, their YAML files and the
+# EuRoC-layout dataset writer.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 set(WALKVIO_SIM_SOURCES
@@ -22,9 +23,13 @@ set(WALKVIO_SIM_SOURCES
   robot_motion.cpp
   generator.cpp
   sim_stream.cpp
+  sim_config_yaml.cpp
+  motion_profile_yaml.cpp
+  dataset_writer.cpp
+  dataset_writer_settings.cpp
 )
 
-set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core Eigen3::Eigen ${OpenCV_LIBS})
+set(WALKVIO_SIM_PUBLIC_DEPS walkvio::core walkvio::io Eigen3::Eigen ${OpenCV_LIBS})
 if(TARGET walkvio_legs)
   list(APPEND WALKVIO_SIM_PUBLIC_DEPS walkvio::legs)
 endif()

@@ -1,7 +1,7 @@
 #pragma once
 // A walking-motion profile: the data that makes "small" (Champ-like) and "large" (NMPC-like)
 // motion differ (design section 8). Filled from config/sim/motion_<name>.yaml by
-// walkvio::io::loadMotionProfile; the generator has no branch on the profile's name.
+// walkvio::sim::loadMotionProfile; the generator has no branch on the profile's name.
 //
 // Body wobble, with gait phase phi (2 pi per stride, 0 at pair LF+RH liftoff), phi_td the
 // touchdown phase 2 pi swing/stride, x = phi - phi_td, envelope e(t) = speed(t) / cruise speed:

@@ -2,7 +2,7 @@
 // Settings of the simulated sensors (issue 3, design section 8): the stereo camera rig (RealSense
 // D435i-like), the IMU (BMI055-class), the joint encoders with contacts and foot forces, and the
 // ground truth. Plain structs with a default beside every field; config/sim/sensors.yaml holds the
-// same defaults and walkvio::io::loadSensorConfig overrides them key by key.
+// same defaults and walkvio::sim::loadSensorConfig overrides them key by key.
 //
 // Frames: body = IMU frame, base = URDF root, cam0/cam1 = x right, y down, z forward (optical).
 

@@ -1,4 +1,4 @@
-# walk-vio dataset generator: sensor settings (walkvio::io::loadSensorConfig; docs/sim.md).
+# walk-vio dataset generator: sensor settings (walkvio::sim::loadSensorConfig; docs/sim.md).
 # These are the built-in defaults; `walkvio sim --config FILE` reads a file like this one, and
 # every key is optional (a missing key keeps its default). Frames: body = IMU, base = URDF root,
 # cameras x right, y down, z forward.

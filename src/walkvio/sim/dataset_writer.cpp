@@ -1,0 +1,284 @@
+#include "walkvio/sim/dataset_writer.hpp"
+
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <thread>
+
+#include "walkvio/core/errors.hpp"
+#include "walkvio/io/dataset_csv_headers.hpp"
+#include "walkvio/io/dataset_writer_format.hpp"
+#include "walkvio/sim/dataset_writer_settings.hpp"
+
+namespace walkvio::sim {
+namespace fs = std::filesystem;
+namespace {
+
+/// A CSV file filled through an in-memory buffer (flushed every ~1 MB).
+class CsvFile {
+ public:
+  CsvFile(const fs::path& path, const std::string& header)
+      : path_(path), out_(path, std::ios::binary) {
+    if (!out_) throw Error("cannot write " + path.string());
+    buffer_ = header;
+    buffer_ += '\n';
+  }
+  ~CsvFile() { flushQuietly(); }
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+
+  std::string& buffer() { return buffer_; }
+  /// Ends the current line; writes the buffer out when it is large.
+  void endLine() {
+    buffer_ += '\n';
+    if (buffer_.size() > (1u << 20)) flush();
+  }
+  void close() {
+    flush();
+    out_.close();
+    if (!out_) throw Error("cannot write " + path_.string());
+  }
+
+ private:
+  void flush() {
+    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    if (!out_) throw Error("cannot write " + path_.string());
+    buffer_.clear();
+  }
+  void flushQuietly() {
+    if (!buffer_.empty() && out_)
+      out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  }
+
+  fs::path path_;
+  std::ofstream out_;
+  std::string buffer_;
+};
+
+void comma(std::string& s, double v) {
+  s += ',';
+  io::appendNumber(s, v);
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw Error("cannot write " + path.string());
+}
+
+std::string matrixYaml(const char* key, const Se3& T) {
+  const Eigen::Matrix4d M = T.matrix();
+  std::string s = std::string(key) + ":\n  cols: 4\n  rows: 4\n  data: [";
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      if (r + c > 0) s += r > 0 && c == 0 ? ",\n         " : ", ";
+      io::appendNumber(s, M(r, c));
+    }
+  }
+  s += "]\n";
+  return s;
+}
+
+std::string cameraSensorYaml(const sim::Generator& gen, int cam) {
+  const sim::CameraRigConfig& c = gen.config().sensors.camera;
+  std::string s;
+  s += "# walk-vio generated camera (EuRoC sensor.yaml keys)\n";
+  s += "sensor_type: camera\n";
+  s += "comment: simulated global-shutter stereo camera (RealSense D435i-like), cam";
+  s += std::to_string(cam);
+  s += cam == 0 ? " = left\n" : " = right\n";
+  s += "# Sensor extrinsics wrt. the body (= imu0) frame: p_body = T_BS * p_cam.\n";
+  s += matrixYaml("T_BS", gen.cameraRig().T_body_cam(cam));
+  s += "rate_hz: " + io::numberText(c.rate_hz) + "\n";
+  s += "resolution: [" + std::to_string(c.width_px) + ", " + std::to_string(c.height_px) + "]\n";
+  s += "camera_model: pinhole\n";
+  s += "intrinsics: [" + io::numberText(c.fx_px) + ", " + io::numberText(c.fy_px) + ", " +
+       io::numberText(c.cx_px) + ", " + io::numberText(c.cy_px) + "]  # fu, fv, cu, cv\n";
+  s += "distortion_model: radial-tangential\n";
+  s += "distortion_coefficients: [0, 0, 0, 0]\n";
+  s += "exposure_s: " + io::numberText(c.exposure_s) + "\n";
+  s += "blur_samples: " + std::to_string(c.blur_samples) + "\n";
+  s += "pixel_noise_std: " + io::numberText(c.pixel_noise_std) + "  # [gray levels]\n";
+  return s;
+}
+
+std::string imuSensorYaml(const sim::Generator& gen) {
+  const sim::ImuConfig& c = gen.config().sensors.imu;
+  std::string s;
+  s += "# walk-vio generated IMU (EuRoC sensor.yaml keys)\n";
+  s += "sensor_type: imu\n";
+  s += "comment: simulated BMI055-class IMU; the body frame is the IMU frame\n";
+  s += matrixYaml("T_BS", Se3::identity());
+  s += "rate_hz: " + io::numberText(c.rate_hz) + "\n";
+  s += "# inertial sensor noise model parameters (static)\n";
+  s += "gyroscope_noise_density: " + io::numberText(c.gyro_noise_density) + "  # [rad/s/sqrt(Hz)]\n";
+  s += "gyroscope_random_walk: " + io::numberText(c.gyro_random_walk) + "  # [rad/s^2/sqrt(Hz)]\n";
+  s += "accelerometer_noise_density: " + io::numberText(c.accel_noise_density) +
+       "  # [m/s^2/sqrt(Hz)]\n";
+  s += "accelerometer_random_walk: " + io::numberText(c.accel_random_walk) + "  # [m/s^3/sqrt(Hz)]\n";
+  s += "internal_rate_hz: " + io::numberText(gen.imu().internalRateHz()) + "\n";
+  s += "lowpass_cutoff_hz: " + io::numberText(c.lowpass_cutoff_hz) +
+       "  # zero-phase FIR before decimation\n";
+  return s;
+}
+
+std::string legSensorYaml(const sim::Generator& gen) {
+  const legs::RobotConfig& robot = gen.config().robot;
+  const sim::EncoderConfig& c = gen.config().sensors.encoders;
+  const double noise = c.position_noise_rad < 0.0 ? robot.encoder_noise_rad : c.position_noise_rad;
+  std::string s;
+  s += "# walk-vio generated leg sensors: joint encoders, contact flags, foot forces\n";
+  s += "sensor_type: leg\n";
+  s +=
+      "comment: simulated quadruped joint encoders at rate_hz; joint_states.csv holds positions "
+      "[rad] then velocities [rad/s] in joint_names order; foot_forces.csv in the body frame [N]\n";
+  s += "robot_model: " + gen.config().robot_name + "\n";
+  s += "urdf: " + robot.urdf_path + "\n";
+  s += "rate_hz: " + io::numberText(c.rate_hz) + "\n";
+  s += "joint_names: [";
+  for (std::size_t i = 0; i < robot.joint_order.size(); ++i) {
+    s += (i ? ", " : "") + robot.joint_order[i];
+  }
+  s += "]\n";
+  s += "legs: [LF, RF, LH, RH]\n";
+  s += "encoder_noise_rad: " + io::numberText(noise) + "\n";
+  s += "velocity_noise_rad_s: " + io::numberText(c.velocity_noise_rad_s) + "\n";
+  s += "foot_force_noise_N: " + io::numberText(c.foot_force_noise_N) + "\n";
+  s += "foot_radius_m: " + io::numberText(robot.foot_radius_m) + "\n";
+  return s;
+}
+
+std::string groundTruthSensorYaml(const sim::Generator& gen) {
+  std::string s;
+  s += "# walk-vio generated ground truth\n";
+  s += "sensor_type: visual-inertial\n";
+  s += "comment: exact body (= imu0) pose in the world (z up), velocity, and the true IMU biases\n";
+  s += matrixYaml("T_BS", Se3::identity());
+  s += "rate_hz: " + io::numberText(gen.config().sensors.ground_truth.rate_hz) + "\n";
+  return s;
+}
+
+/// Writes both images of a frame, the right one on a second thread.
+void writeStereoPngs(const sim::StereoFrame& f, const fs::path& left, const fs::path& right,
+                     int compression) {
+  const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, compression};
+  bool right_ok = false;
+  std::thread worker([&] { right_ok = cv::imwrite(right.string(), f.right, params); });
+  const bool left_ok = cv::imwrite(left.string(), f.left, params);
+  worker.join();
+  if (!left_ok) throw Error("cannot write " + left.string());
+  if (!right_ok) throw Error("cannot write " + right.string());
+}
+
+}  // namespace
+
+DatasetWriteSummary writeDataset(const sim::Generator& gen, const fs::path& seq_dir,
+                                 const DatasetWriteOptions& options) {
+  const fs::path mav = seq_dir / "mav0";
+  const bool images = gen.hasImages();
+  std::error_code ec;
+  for (const char* sub : {"imu0", "leg0", "state_groundtruth_estimate0"}) {
+    fs::create_directories(mav / sub, ec);
+    if (ec) throw Error("cannot create " + (mav / sub).string() + ": " + ec.message());
+  }
+  if (images) {
+    for (const char* sub : {"cam0/data", "cam1/data"}) {
+      fs::create_directories(mav / sub, ec);
+      if (ec) throw Error("cannot create " + (mav / sub).string() + ": " + ec.message());
+    }
+    writeText(mav / "cam0" / "sensor.yaml", cameraSensorYaml(gen, 0));
+    writeText(mav / "cam1" / "sensor.yaml", cameraSensorYaml(gen, 1));
+  }
+  writeText(mav / "imu0" / "sensor.yaml", imuSensorYaml(gen));
+  writeText(mav / "leg0" / "sensor.yaml", legSensorYaml(gen));
+  writeText(mav / "state_groundtruth_estimate0" / "sensor.yaml", groundTruthSensorYaml(gen));
+  writeText(mav / "body.yaml", bodyYaml(gen, options.sources));
+
+  std::unique_ptr<CsvFile> cam_csv[2];
+  if (images) {
+    for (int c = 0; c < 2; ++c) {
+      cam_csv[c] = std::make_unique<CsvFile>(mav / ("cam" + std::to_string(c)) / "data.csv",
+                                             "#timestamp [ns],filename");
+    }
+  }
+  CsvFile imu_csv(mav / "imu0" / "data.csv", io::imuCsvHeader());
+  CsvFile joint_csv(mav / "leg0" / "joint_states.csv",
+                    io::jointStatesCsvHeader(gen.config().robot.joint_order));
+  CsvFile contact_csv(mav / "leg0" / "contacts.csv", io::contactsCsvHeader());
+  CsvFile force_csv(mav / "leg0" / "foot_forces.csv", io::footForcesCsvHeader());
+  CsvFile gt_csv(mav / "state_groundtruth_estimate0" / "data.csv", io::groundTruthCsvHeader());
+
+  DatasetWriteSummary summary;
+  sim::SimStream stream = gen.stream();
+  double last_progress = 0.0;
+  while (std::optional<sim::Measurement> m = stream.next()) {
+    if (const auto* imu = std::get_if<ImuSample>(&*m)) {
+      std::string& s = imu_csv.buffer();
+      io::appendNumber(s, static_cast<std::int64_t>(imu->t_ns));
+      for (int a = 0; a < 3; ++a) comma(s, imu->gyro_rad_s[a]);
+      for (int a = 0; a < 3; ++a) comma(s, imu->accel_m_s2[a]);
+      imu_csv.endLine();
+      ++summary.num_imu;
+    } else if (const auto* frame = std::get_if<sim::StereoFrame>(&*m)) {
+      const std::string name = io::numberText(static_cast<std::int64_t>(frame->t_ns)) + ".png";
+      writeStereoPngs(*frame, mav / "cam0" / "data" / name, mav / "cam1" / "data" / name,
+                      options.png_compression);
+      for (auto& csv : cam_csv) {
+        csv->buffer() += io::numberText(static_cast<std::int64_t>(frame->t_ns)) + "," + name;
+        csv->endLine();
+      }
+      ++summary.num_frames;
+    } else if (const auto* js = std::get_if<JointState>(&*m)) {
+      std::string& s = joint_csv.buffer();
+      io::appendNumber(s, static_cast<std::int64_t>(js->t_ns));
+      for (Eigen::Index i = 0; i < js->position_rad.size(); ++i) comma(s, js->position_rad[i]);
+      for (Eigen::Index i = 0; i < js->velocity_rad_s.size(); ++i) comma(s, js->velocity_rad_s[i]);
+      joint_csv.endLine();
+      ++summary.num_joint_states;
+    } else if (const auto* cs = std::get_if<ContactState>(&*m)) {
+      std::string& s = contact_csv.buffer();
+      io::appendNumber(s, static_cast<std::int64_t>(cs->t_ns));
+      for (const bool c : cs->in_contact) s += c ? ",1" : ",0";
+      contact_csv.endLine();
+    } else if (const auto* ff = std::get_if<FootForces>(&*m)) {
+      std::string& s = force_csv.buffer();
+      io::appendNumber(s, static_cast<std::int64_t>(ff->t_ns));
+      for (const Eigen::Vector3d& f : ff->force_body_N) {
+        for (int a = 0; a < 3; ++a) comma(s, f[a]);
+      }
+      force_csv.endLine();
+    } else if (const auto* gt = std::get_if<GroundTruthState>(&*m)) {
+      std::string& s = gt_csv.buffer();
+      io::appendNumber(s, static_cast<std::int64_t>(gt->t_ns));
+      const Eigen::Vector3d& p = gt->T_world_body.translation();
+      const Eigen::Quaterniond& q = gt->T_world_body.quaternion();
+      for (int a = 0; a < 3; ++a) comma(s, p[a]);
+      comma(s, q.w());
+      comma(s, q.x());
+      comma(s, q.y());
+      comma(s, q.z());
+      for (int a = 0; a < 3; ++a) comma(s, gt->v_world_body[a]);
+      for (int a = 0; a < 3; ++a) comma(s, gt->gyro_bias_rad_s[a]);
+      for (int a = 0; a < 3; ++a) comma(s, gt->accel_bias_m_s2[a]);
+      gt_csv.endLine();
+      ++summary.num_ground_truth;
+    }
+    if (options.progress && stream.progress() >= last_progress + 0.01) {
+      last_progress = stream.progress();
+      options.progress(last_progress);
+    }
+  }
+  for (auto& csv : cam_csv) {
+    if (csv) csv->close();
+  }
+  imu_csv.close();
+  joint_csv.close();
+  contact_csv.close();
+  force_csv.close();
+  gt_csv.close();
+  if (options.progress) options.progress(1.0);
+  return summary;
+}
+
+}  // namespace walkvio::sim

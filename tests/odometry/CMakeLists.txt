@@ -1,0 +1,26 @@
+# The odometry module: Config and its loader, the modes, the readers of other modules' types
+# (camera calibration, robot config, IMU noise), the frame prefetcher and the pipeline.
+walkvio_add_test(test_odometry
+  SOURCES
+    test_config_loader.cpp
+    test_config_defaults.cpp
+    test_yaml_keys.cpp
+    test_camera_yaml.cpp
+    test_robot_config_yaml.cpp
+    test_imu_noise_yaml.cpp
+    test_frame_prefetcher.cpp
+  DEPS walkvio::odometry walkvio::sim)
+target_include_directories(test_odometry PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+walkvio_add_test(test_vio_pipeline_threaded
+  SOURCES test_vio_pipeline_threaded.cpp
+  DEPS walkvio::odometry walkvio::sim COST 90)
+
+# Every mode on generated sequences and the EuRoC excerpt, trajectories compared byte for byte
+# against golden_trajectories.sha256 (skipped, 77, without the fixtures).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_golden_trajectories.sh)
+  add_test(NAME cli_golden_trajectories
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_golden_trajectories.sh $<TARGET_FILE:walkvio>
+            ${PROJECT_SOURCE_DIR}/../shared/fixtures/euroc_v101_micro)
+  set_tests_properties(cli_golden_trajectories PROPERTIES SKIP_RETURN_CODE 77 COST 120)
+endif()
