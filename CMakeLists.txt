@@ -30,7 +30,7 @@ endif()
 
 # Library modules, in dependency order (docs/layers.md). A module folder that
 # does not exist yet is skipped so the build order of the issues can be followed.
-set(WALKVIO_MODULES core io imu vision legs sim eval estimator odometry ros)
+set(WALKVIO_MODULES core io imu vision legs sim eval estimator odometry bench ros)
 foreach(module ${WALKVIO_MODULES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/walkvio/${module}/CMakeLists.txt)
     add_subdirectory(src/walkvio/${module})

@@ -22,6 +22,7 @@ declare -A allowed=(
   [odometry]="core io imu vision legs estimator"
   [sim]="core io legs"
   [eval]="core"
+  [bench]="core io estimator odometry eval"
   [ros]="core io imu vision legs estimator odometry"
 )
 
