@@ -53,11 +53,11 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
   if (tweak) tweak(options);
   const vision::CameraModel camera(vision::pinholeIntrinsics(
       pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
-  VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
+  odometry::VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
 
   GeneratedRun run;
   const TimeNs t0 = config.sensors.start_time_ns;
-  pipeline.setFrameCallback([&](const PipelineFrame& f) {
+  pipeline.setFrameCallback([&](const odometry::PipelineFrame& f) {
     if (f.result.status == EstimatorStatus::kReset) ++run.resets;
     if (f.result.solver_accepted_steps > f.result.solver_tried_steps ||
         f.result.solver_tried_steps >= std::max(f.result.solver_iterations, 1)) {

@@ -66,15 +66,15 @@ LegRun runGenerated(const LegSetup& s) {
   options.focal_length_px = pinhole.fx;
   const vision::CameraModel camera(vision::pinholeIntrinsics(
       pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
-  auto pipeline = s.images ? std::make_unique<VioPipeline>(options, vision::TrackerOptions{},
-                                                           camera, camera)
-                           : std::make_unique<VioPipeline>(options);
+  auto pipeline = s.images ? std::make_unique<odometry::VioPipeline>(
+                                 options, vision::TrackerOptions{}, camera, camera)
+                           : std::make_unique<odometry::VioPipeline>(options);
   legs::RobotConfig robot = config.robot;
   pipeline->setLegKinematics(std::make_shared<const legs::LegKinematics>(robot));
 
   LegRun run;
   const TimeNs t0 = config.sensors.start_time_ns;
-  pipeline->setFrameCallback([&](const PipelineFrame& f) {
+  pipeline->setFrameCallback([&](const odometry::PipelineFrame& f) {
     if (f.result.status == EstimatorStatus::kReset) ++run.resets;
     run.leg_factors += f.result.leg_factors;
     run.gated += f.result.leg_factors_gated;
