@@ -6,7 +6,7 @@
 #include "walkvio/core/errors.hpp"
 #include "walkvio/sim/sim_config_yaml.hpp"
 
-namespace walkvio::io {
+namespace walkvio::sim {
 namespace {
 
 void expectEqual(const sim::SensorConfig& a, const sim::SensorConfig& b) {
@@ -72,4 +72,4 @@ TEST(SensorConfigYaml, ErrorsNameTheFileAndKey) {
 }
 
 }  // namespace
-}  // namespace walkvio::io
+}  // namespace walkvio::sim
