@@ -9,12 +9,12 @@
 
 #include "command.hpp"
 #include "plot_script.hpp"
-#include "run_stats.hpp"
+#include "walkvio/odometry/run_stats.hpp"
 #include "sim_sequence.hpp"
 #include "walkvio/bench/benchmark.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 
 namespace walkvio::apps {
 namespace {
@@ -38,7 +38,7 @@ std::vector<std::string> parseModes(const std::string& text) {
   std::stringstream ss(text);
   for (std::string m; std::getline(ss, m, ',');) {
     if (m.empty()) continue;
-    io::runModeFromString(m);  // throws InvalidArgument naming the valid modes
+    odometry::runModeFromString(m);  // throws InvalidArgument naming the valid modes
     if (std::find(modes.begin(), modes.end(), m) != modes.end()) {
       throw InvalidArgument("--modes: '" + m + "' given twice");
     }
@@ -88,8 +88,8 @@ bench::BenchHooks benchHooks() {
     o.force = true;
     simulateSequence(o, {});
   };
-  hooks.run_stats = [](const io::RunRequest& request, const io::RunOutput& output) {
-    return runStatsJson(request, output);
+  hooks.run_stats = [](const odometry::RunRequest& request, const odometry::RunOutput& output) {
+    return odometry::runStatsJson(request, output);
   };
   return hooks;
 }

@@ -8,11 +8,11 @@
 #include <functional>
 
 #include "walkvio/core/so3.hpp"
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::estimator {
 namespace {
@@ -39,8 +39,8 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
   config.seed = 3;  // not a benchmark seed
   config.duration_s = 10.0;
   config.path.shape = sim::PathShape::kCircle;
-  config.motion = io::loadMotionProfile(src + "/config/sim/motion_small.yaml");
-  config.robot = io::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
+  config.motion = sim::loadMotionProfile(src + "/config/sim/motion_small.yaml");
+  config.robot = odometry::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
   const sim::Generator gen(config);
 
   EstimatorOptions options;
@@ -53,11 +53,11 @@ GeneratedRun runGenerated(bool use_imu, bool bad_input = false,
   if (tweak) tweak(options);
   const vision::CameraModel camera(vision::pinholeIntrinsics(
       pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
-  VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
+  odometry::VioPipeline pipeline(options, vision::TrackerOptions{}, camera, camera);
 
   GeneratedRun run;
   const TimeNs t0 = config.sensors.start_time_ns;
-  pipeline.setFrameCallback([&](const PipelineFrame& f) {
+  pipeline.setFrameCallback([&](const odometry::PipelineFrame& f) {
     if (f.result.status == EstimatorStatus::kReset) ++run.resets;
     if (f.result.solver_accepted_steps > f.result.solver_tried_steps ||
         f.result.solver_tried_steps >= std::max(f.result.solver_iterations, 1)) {

@@ -6,11 +6,11 @@
 
 #include <algorithm>
 
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 #include "walkvio/sim/generator.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::estimator {
 namespace {
@@ -40,8 +40,8 @@ LegRun runGenerated(const LegSetup& s) {
   config.seed = 5;  // not a benchmark seed
   config.duration_s = s.seconds;
   config.path.shape = sim::PathShape::kCircle;
-  config.motion = io::loadMotionProfile(src + "/config/sim/motion_" + s.motion + ".yaml");
-  config.robot = io::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
+  config.motion = sim::loadMotionProfile(src + "/config/sim/motion_" + s.motion + ".yaml");
+  config.robot = odometry::loadRobotConfig(src + "/config/robots/anymal_c.yaml");
   config.sensors.camera.enabled = s.images;
   config.slip.enabled = s.slip;
   config.slip.rate_hz = 0.5;
@@ -66,15 +66,15 @@ LegRun runGenerated(const LegSetup& s) {
   options.focal_length_px = pinhole.fx;
   const vision::CameraModel camera(vision::pinholeIntrinsics(
       pinhole.width, pinhole.height, pinhole.fx, pinhole.fy, pinhole.cx, pinhole.cy));
-  auto pipeline = s.images ? std::make_unique<VioPipeline>(options, vision::TrackerOptions{},
-                                                           camera, camera)
-                           : std::make_unique<VioPipeline>(options);
+  auto pipeline = s.images ? std::make_unique<odometry::VioPipeline>(
+                                 options, vision::TrackerOptions{}, camera, camera)
+                           : std::make_unique<odometry::VioPipeline>(options);
   legs::RobotConfig robot = config.robot;
   pipeline->setLegKinematics(std::make_shared<const legs::LegKinematics>(robot));
 
   LegRun run;
   const TimeNs t0 = config.sensors.start_time_ns;
-  pipeline->setFrameCallback([&](const PipelineFrame& f) {
+  pipeline->setFrameCallback([&](const odometry::PipelineFrame& f) {
     if (f.result.status == EstimatorStatus::kReset) ++run.resets;
     run.leg_factors += f.result.leg_factors;
     run.gated += f.result.leg_factors_gated;

@@ -136,17 +136,5 @@ TEST(ReadEurocImu, ACutOffLastRowIsDropped) {
   EXPECT_EQ(readEurocImu(writeCsv("cut_stamp", rows(0, 3) + "10")).size(), 3U);
 }
 
-TEST(ReadEurocImuNoise, AFileThatIsNotAMapIsAParseError) {
-  // Found by fuzzing: a scalar document made yaml-cpp throw BadSubscript out of the reader.
-  const fs::path path = testing::makeTempDir("imu_noise") / "sensor.yaml";
-  std::ofstream(path) << "just a scalar\n";
-  try {
-    readEurocImuNoise(path.string());
-    ADD_FAILURE() << "accepted";
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.file(), path.string());
-  }
-}
-
 }  // namespace
 }  // namespace walkvio::io

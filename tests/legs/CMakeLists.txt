@@ -4,9 +4,3 @@ walkvio_add_test(test_legs
   DEPS walkvio::legs)
 target_include_directories(test_legs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-if(TARGET walkvio_io)
-  walkvio_add_test(test_shipped_robot_configs
-    SOURCES test_shipped_robot_configs.cpp
-    DEPS walkvio::legs walkvio::io)
-  target_include_directories(test_shipped_robot_configs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-endif()

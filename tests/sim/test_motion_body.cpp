@@ -16,7 +16,7 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 
 Se3 anymalBaseBody() {
-  return io::loadRobotConfig(testing::sourcePath("config/robots/anymal_c.yaml"))
+  return odometry::loadRobotConfig(testing::sourcePath("config/robots/anymal_c.yaml"))
       .T_body_base.inverse();
 }
 

@@ -5,11 +5,11 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "walkvio/io/motion_profile_yaml.hpp"
-#include "walkvio/io/robot_config_yaml.hpp"
 #include "walkvio/legs/leg_kinematics.hpp"
+#include "walkvio/odometry/robot_config_yaml.hpp"
 #include "walkvio/sim/motion_profile.hpp"
 #include "walkvio/sim/path.hpp"
+#include "walkvio/sim/motion_profile_yaml.hpp"
 
 namespace walkvio::sim::testing {
 
@@ -19,7 +19,7 @@ inline std::string sourcePath(const std::string& relative) {
 
 /// config/sim/motion_<name>.yaml.
 inline MotionProfile profile(const std::string& name) {
-  return io::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
+  return sim::loadMotionProfile(sourcePath("config/sim/motion_" + name + ".yaml"));
 }
 
 /// The default path of one shape.
@@ -30,7 +30,7 @@ inline PathConfig pathOf(PathShape shape) {
 }
 
 inline legs::LegKinematics anymalC() {
-  return legs::LegKinematics(io::loadRobotConfig(sourcePath("config/robots/anymal_c.yaml")));
+  return legs::LegKinematics(odometry::loadRobotConfig(sourcePath("config/robots/anymal_c.yaml")));
 }
 
 /// (roll, pitch, yaw) of R = Rz(yaw) Ry(pitch) Rx(roll).

@@ -13,10 +13,10 @@ if(TARGET walkvio_sim)
   target_include_directories(test_vision_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 
-# Tracking on the real EuRoC excerpt (read through io; the readers are tested in tests/io).
-if(TARGET walkvio_io)
+# Tracking on the real EuRoC excerpt (its calibration read by odometry's camera_yaml).
+if(TARGET walkvio_odometry)
   walkvio_add_test(test_vision_io
     SOURCES test_tracker_euroc.cpp
-    DEPS walkvio::io walkvio::vision opencv_imgcodecs)
+    DEPS walkvio::io walkvio::odometry walkvio::vision opencv_imgcodecs)
   target_include_directories(test_vision_io PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()

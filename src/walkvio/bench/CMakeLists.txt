@@ -11,4 +11,5 @@ walkvio_add_library(bench
     results.cpp
     figures.cpp
     benchmark.cpp
-  PUBLIC_DEPS walkvio::core walkvio::eval walkvio::estimator walkvio::io nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS walkvio::core walkvio::eval walkvio::estimator walkvio::io walkvio::odometry
+    nlohmann_json::nlohmann_json)

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "walkvio/core/types.hpp"
-#include "walkvio/estimator/vio_pipeline.hpp"
 #include "walkvio/eval/evaluate.hpp"
+#include "walkvio/odometry/vio_pipeline.hpp"
 
 namespace walkvio::bench {
 
@@ -58,7 +58,7 @@ struct BenchRun {
   double wall_s = 0.0;  ///< estimator wall time
   double data_s = 0.0;  ///< duration of the data processed
   int resets = 0;
-  std::vector<estimator::PipelineFrame> frames;
+  std::vector<odometry::PipelineFrame> frames;
 };
 
 /// Ground truth of one sequence id, for the top views.

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "walkvio/bench/config.hpp"
-#include "walkvio/io/run_dataset.hpp"
+#include "walkvio/odometry/run_dataset.hpp"
 
 namespace walkvio::bench {
 
@@ -25,7 +25,7 @@ struct BenchHooks {
                      const std::string& dir)>
       generate;
   /// The statistics JSON of one run, written next to its trajectory.
-  std::function<nlohmann::json(const io::RunRequest& request, const io::RunOutput& output)>
+  std::function<nlohmann::json(const odometry::RunRequest& request, const odometry::RunOutput& output)>
       run_stats;
 };
 

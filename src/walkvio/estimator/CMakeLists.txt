@@ -23,6 +23,5 @@ walkvio_add_library(estimator
     window_marginalization.cpp
     imu_propagation.cpp
     estimator.cpp
-    vio_pipeline.cpp
   PUBLIC_DEPS walkvio::core walkvio::imu walkvio::vision walkvio::legs Ceres::ceres
   PRIVATE_DEPS ${OpenCV_LIBS})

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
-#include "walkvio/io/sensor_yaml_keys.hpp"
 #include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
 #include "walkvio/io/yaml_reader.hpp"
@@ -75,17 +73,6 @@ std::vector<ImuSample> readEurocImu(const std::string& path, ImuReadReport* repo
   }
   r.gaps = warnAboutGaps(samples, lines, path);
   return samples;
-}
-
-std::optional<imu::ImuNoise> readEurocImuNoise(const std::string& path) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  const YamlNode root = YamlNode::loadOpenCvFile(path);
-  imu::ImuNoise noise;
-  noise.gyro_noise_density = root.get<double>(sensor_yaml::kGyroNoiseDensity);
-  noise.gyro_random_walk = root.get<double>(sensor_yaml::kGyroRandomWalk);
-  noise.accel_noise_density = root.get<double>(sensor_yaml::kAccelNoiseDensity);
-  noise.accel_random_walk = root.get<double>(sensor_yaml::kAccelRandomWalk);
-  return noise;
 }
 
 }  // namespace walkvio::io

@@ -1,0 +1,193 @@
+#include "walkvio/sim/sim_config_yaml.hpp"
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "walkvio/core/errors.hpp"
+#include "walkvio/io/dataset_writer_format.hpp"
+#include "walkvio/io/yaml_reader.hpp"
+
+namespace walkvio::sim {
+
+using io::numberText;
+using io::YamlNode;
+
+namespace {
+
+// Every key of the sensor config, once: the tables below drive both the reader and the writer
+// (sensorConfigYaml writes the keys in table order).
+
+template <typename S>
+using Field = std::variant<bool S::*, int S::*, double S::*, std::int64_t S::*, Eigen::Vector3d S::*>;
+
+template <typename S>
+struct Key {
+  const char* name;
+  Field<S> field;
+};
+
+using sim::CameraRigConfig;
+using sim::EncoderConfig;
+using sim::GroundTruthConfig;
+using sim::ImuConfig;
+using sim::SensorConfig;
+using sim::TouchdownVibrationConfig;
+
+constexpr Key<CameraRigConfig> kCameraKeys[] = {
+    {"enabled", &CameraRigConfig::enabled},
+    {"width_px", &CameraRigConfig::width_px},
+    {"height_px", &CameraRigConfig::height_px},
+    {"fx_px", &CameraRigConfig::fx_px},
+    {"fy_px", &CameraRigConfig::fy_px},
+    {"cx_px", &CameraRigConfig::cx_px},
+    {"cy_px", &CameraRigConfig::cy_px},
+    {"rate_hz", &CameraRigConfig::rate_hz},
+    {"baseline_m", &CameraRigConfig::baseline_m},
+    {"p_base_cam0_m", &CameraRigConfig::p_base_cam0_m},
+    {"pitch_down_deg", &CameraRigConfig::pitch_down_deg},
+    {"yaw_left_deg", &CameraRigConfig::yaw_left_deg},
+    {"roll_deg", &CameraRigConfig::roll_deg},
+    {"exposure_s", &CameraRigConfig::exposure_s},
+    {"blur_samples", &CameraRigConfig::blur_samples},
+    {"pixel_noise_std", &CameraRigConfig::pixel_noise_std},
+};
+
+constexpr Key<ImuConfig> kImuKeys[] = {
+    {"rate_hz", &ImuConfig::rate_hz},
+    {"min_internal_rate_hz", &ImuConfig::min_internal_rate_hz},
+    {"lowpass_cutoff_hz", &ImuConfig::lowpass_cutoff_hz},
+    {"lowpass_half_width_s", &ImuConfig::lowpass_half_width_s},
+    {"gyro_noise_density", &ImuConfig::gyro_noise_density},
+    {"accel_noise_density", &ImuConfig::accel_noise_density},
+    {"gyro_random_walk", &ImuConfig::gyro_random_walk},
+    {"accel_random_walk", &ImuConfig::accel_random_walk},
+    {"gyro_bias_initial_rad_s", &ImuConfig::gyro_bias_initial_rad_s},
+    {"accel_bias_initial_m_s2", &ImuConfig::accel_bias_initial_m_s2},
+    {"gravity_m_s2", &ImuConfig::gravity_m_s2},
+};
+constexpr const char* kVibration = "vibration";  // imu.vibration, after the keys above
+
+constexpr Key<TouchdownVibrationConfig> kVibrationKeys[] = {
+    {"amplitude_m_s2", &TouchdownVibrationConfig::amplitude_m_s2},
+    {"frequency_hz", &TouchdownVibrationConfig::frequency_hz},
+    {"decay_time_s", &TouchdownVibrationConfig::decay_time_s},
+    {"amplitude_jitter", &TouchdownVibrationConfig::amplitude_jitter},
+    {"lateral_ratio", &TouchdownVibrationConfig::lateral_ratio},
+};
+
+constexpr Key<EncoderConfig> kEncoderKeys[] = {
+    {"rate_hz", &EncoderConfig::rate_hz},
+    {"position_noise_rad", &EncoderConfig::position_noise_rad},
+    {"velocity_noise_rad_s", &EncoderConfig::velocity_noise_rad_s},
+    {"foot_force_noise_N", &EncoderConfig::foot_force_noise_N},
+};
+
+constexpr Key<GroundTruthConfig> kGroundTruthKeys[] = {
+    {"rate_hz", &GroundTruthConfig::rate_hz},
+};
+
+constexpr Key<SensorConfig> kTopKeys[] = {
+    {"start_time_ns", &SensorConfig::start_time_ns},
+};
+
+// The groups in file order (the top-level keys of kTopKeys follow them).
+constexpr const char* kCamera = "camera";
+constexpr const char* kImu = "imu";
+constexpr const char* kEncoders = "encoders";
+constexpr const char* kGroundTruth = "ground_truth";
+
+template <typename S, std::size_t N>
+std::vector<std::string> keyNames(const Key<S> (&keys)[N], std::vector<std::string> extra = {}) {
+  for (const Key<S>& k : keys) extra.emplace_back(k.name);
+  return extra;
+}
+
+/// Reads the keys of `keys` present in `node` into `out`; an absent or null group keeps `out`.
+template <typename S, std::size_t N>
+void readKeys(const YamlNode& node, const Key<S> (&keys)[N], S& out) {
+  if (!node.present() || node.isNull()) return;
+  for (const Key<S>& k : keys) {
+    std::visit([&](auto field) { node.read(k.name, out.*field); }, k.field);
+  }
+}
+
+/// `node` is an absent or null group, or a map holding only `allowed`.
+void checkGroup(const YamlNode& node, const std::vector<std::string>& allowed) {
+  if (!node.present() || node.isNull()) return;
+  node.requireMap();
+  node.allowOnly(allowed);
+}
+
+std::string valueText(bool v) { return v ? "true" : "false"; }
+std::string valueText(int v) { return numberText(static_cast<std::int64_t>(v)); }
+std::string valueText(double v) { return numberText(v); }
+std::string valueText(std::int64_t v) { return numberText(v); }
+std::string valueText(const Eigen::Vector3d& v) {
+  return "[" + numberText(v.x()) + ", " + numberText(v.y()) + ", " + numberText(v.z()) + "]";
+}
+
+template <typename S, std::size_t N>
+void writeKeys(std::ostringstream& os, int indent, const Key<S> (&keys)[N], const S& in) {
+  for (const Key<S>& k : keys) {
+    std::visit(
+        [&](auto field) {
+          os << std::string(static_cast<std::size_t>(indent), ' ') << k.name << ": "
+             << valueText(in.*field) << '\n';
+        },
+        k.field);
+  }
+}
+
+SensorConfig fromNode(const YamlNode& root, const SensorConfig& base) {
+  SensorConfig c = base;
+  checkGroup(root, keyNames(kTopKeys, {kCamera, kImu, kEncoders, kGroundTruth}));
+  const YamlNode camera = root.child(kCamera);
+  checkGroup(camera, keyNames(kCameraKeys));
+  readKeys(camera, kCameraKeys, c.camera);
+  const YamlNode imu = root.child(kImu);
+  checkGroup(imu, keyNames(kImuKeys, {kVibration}));
+  readKeys(imu, kImuKeys, c.imu);
+  const YamlNode vibration = imu.child(kVibration);
+  checkGroup(vibration, keyNames(kVibrationKeys));
+  readKeys(vibration, kVibrationKeys, c.imu.vibration);
+  const YamlNode encoders = root.child(kEncoders);
+  checkGroup(encoders, keyNames(kEncoderKeys));
+  readKeys(encoders, kEncoderKeys, c.encoders);
+  const YamlNode ground_truth = root.child(kGroundTruth);
+  checkGroup(ground_truth, keyNames(kGroundTruthKeys));
+  readKeys(ground_truth, kGroundTruthKeys, c.ground_truth);
+  readKeys(root, kTopKeys, c);
+  return c;
+}
+
+}  // namespace
+
+sim::SensorConfig parseSensorConfig(const std::string& yaml_text, const std::string& name,
+                                    const sim::SensorConfig& base) {
+  return fromNode(YamlNode::parse(yaml_text, name), base);
+}
+
+sim::SensorConfig loadSensorConfig(const std::string& yaml_path, const sim::SensorConfig& base) {
+  return fromNode(YamlNode::loadFile(yaml_path), base);
+}
+
+std::string sensorConfigYaml(const sim::SensorConfig& c) {
+  std::ostringstream os;
+  os << kCamera << ":\n";
+  writeKeys(os, 2, kCameraKeys, c.camera);
+  os << kImu << ":\n";
+  writeKeys(os, 2, kImuKeys, c.imu);
+  os << "  " << kVibration << ":\n";
+  writeKeys(os, 4, kVibrationKeys, c.imu.vibration);
+  os << kEncoders << ":\n";
+  writeKeys(os, 2, kEncoderKeys, c.encoders);
+  os << kGroundTruth << ":\n";
+  writeKeys(os, 2, kGroundTruthKeys, c.ground_truth);
+  writeKeys(os, 0, kTopKeys, c);
+  return os.str();
+}
+
+}  // namespace walkvio::sim
