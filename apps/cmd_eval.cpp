@@ -1,5 +1,4 @@
-// walkvio eval: trajectory evaluation as the rpg trajectory evaluation tool does it (design section
-// 7).
+// walkvio eval: trajectory evaluation as the rpg trajectory evaluation tool does it.
 #include <filesystem>
 #include <fstream>
 #include <iostream>

@@ -1,4 +1,4 @@
-// walkvio run: the estimator on a dataset folder (design sections 5 and 6).
+// walkvio run: the estimator on a dataset folder.
 #include <unistd.h>
 
 #include <filesystem>
@@ -100,7 +100,7 @@ int runDataset(const RunArgs& args) {
 Command addRunCommand(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* app = root.add_subcommand("run", "Run the estimator on a dataset folder");
-  app->add_option("--dataset", args->dataset, "Dataset folder (EuRoC/ASL layout, design 5) or a ROS1 .bag")
+  app->add_option("--dataset", args->dataset, "Dataset folder (EuRoC/ASL layout) or a ROS1 .bag")
       ->required();
   app->add_option("--out", args->out, "Output trajectory (TUM: t x y z qx qy qz qw)")->required();
   app->add_option("--mode", args->mode, "vio, vio-leg, walk-vio or leg-inertial")

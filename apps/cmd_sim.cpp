@@ -1,4 +1,4 @@
-// walkvio sim: generates a simulated quadruped dataset (issue 3; design sections 5, 6, 8).
+// walkvio sim: generates a simulated quadruped dataset.
 // Config and model files are found below the data dir: $WALKVIO_DATA_DIR if set, else the
 // source tree this binary was built from. The generation itself is simulateSequence().
 #include <unistd.h>

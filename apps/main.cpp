@@ -1,4 +1,4 @@
-// walkvio: the command-line front end (design section 6). Thin: parses flags, calls the library.
+// walkvio: the command-line front end. Thin: parses flags, calls the library.
 #include <glog/logging.h>
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// walkvio_node: the estimator as a ROS1 node (issue 10, docs/ros.md). Private parameters:
+// walkvio_node: the estimator as a ROS1 node (docs/ros.md). Private parameters:
 //   ~ros_config  ros config YAML: topics, JointState mapping, calibration (required)
 //   ~config      estimator config YAML (default: the built-in defaults)
 //   ~mode        vio, vio-leg or walk-vio (default walk-vio)

@@ -1,5 +1,5 @@
 #pragma once
-// One simulated dataset written to a folder (design sections 5, 8): the body of `walkvio sim`,
+// One simulated dataset written to a folder: the body of `walkvio sim`,
 // shared with `walkvio bench`. Config and model files are found below dataDir() (command.hpp).
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// End to end on a generated walk (issue 6): the simulator's stereo images and IMU, streamed in
+// End to end on a generated walk: the simulator's stereo images and IMU, streamed in
 // memory through the front end into the estimator, give centimetre accuracy; the same bound
 // catches a broken estimator (the IMU factors switched off); bad input mid-sequence (a NaN sample,
 // a 0.3 s IMU gap, a missing image) is reported and survived.
@@ -114,8 +114,7 @@ TEST(EstimatorOnGeneratedWalk, TracksACircleToCentimetresAndCatchesABrokenEstima
 // The solver's step counts in the frame results, and no solve that tries steps accepts none. One
 // did when a Gauss-Newton step took a far point's inverse depth through 0, where the reprojection
 // factor could not be evaluated: the trust region retried the same step until the iterations ran
-// out and left the window at the prediction (4 of the 191 solves of this walk; docs/speed.md,
-// session 9). The residual is now defined through lambda = 0.
+// out and left the window at the prediction (4 of the 191 solves of this walk). The residual is now defined through lambda = 0.
 TEST(EstimatorOnGeneratedWalk, CountsTheSolverStepsAndEverySolveTakesOne) {
   const GeneratedRun run = runGenerated(true);
   ASSERT_GT(run.solves, 150);

@@ -1,4 +1,4 @@
-// End to end with legs (issue 7) on generated walks streamed in memory: leg-inertial odometry
+// End to end with legs on generated walks streamed in memory: leg-inertial odometry
 // (IMU + leg factors, no camera) drifts < 3 % of the distance and far less than the IMU alone;
 // vio-leg tracks as well as vio; with injected foot slips the robust loss and the chi-square gate
 // keep the error near the slip-free run, and without them it grows.

@@ -1,4 +1,4 @@
-// Threaded VioPipeline (issue 9): on a generated walk with images, IMU, joints and contacts
+// Threaded VioPipeline: on a generated walk with images, IMU, joints and contacts
 // (walk-vio settings, iteration-bound solver), the threaded pipeline gives bit for bit the frame
 // results and IMU-rate states of the single-thread pipeline, with the default queue and with a
 // queue of one frame (the caller blocks on almost every frame); callbacks run in the worker

@@ -1,4 +1,4 @@
-# ROS1 support (issue 10): built only with WALKVIO_WITH_ROS.
+# ROS1 support: built only with WALKVIO_WITH_ROS.
 if(NOT WALKVIO_WITH_ROS OR NOT TARGET walkvio_ros)
   return()
 endif()

@@ -1,4 +1,4 @@
-// Message conversions of the ROS module (issue 10): image encodings to 8-bit gray, stamps, the
+// Message conversions of the ROS module: image encodings to 8-bit gray, stamps, the
 // JointState mapping, CameraInfo, and the ros config file round trip.
 #include <gtest/gtest.h>
 

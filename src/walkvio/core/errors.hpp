@@ -1,5 +1,5 @@
 #pragma once
-// Error types thrown at io/config boundaries (design section 4). Numerical failures inside the
+// Error types thrown at io/config boundaries. Numerical failures inside the
 // library are status returns, not exceptions.
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid transforms T_a_b: p_a = T_a_b * p_b (design section 4).
+// Rigid transforms T_a_b: p_a = T_a_b * p_b.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,5 +1,5 @@
 #pragma once
-// Time inside walk-vio is int64 nanoseconds (design section 4). Seconds appear only at
+// Time inside walk-vio is int64 nanoseconds. Seconds appear only at
 // file boundaries (TUM trajectories), converted here.
 
 #include <cstdint>

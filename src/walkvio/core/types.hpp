@@ -1,6 +1,6 @@
 #pragma once
 // Measurement and state records shared by the generator, the readers/writers and the estimator.
-// Plain data; frames and units are in the names (design section 4).
+// Plain data; frames and units are in the names.
 
 #include <Eigen/Core>
 #include <array>
@@ -12,7 +12,7 @@
 
 namespace walkvio {
 
-/// Legs in the order LF, RF, LH, RH (design section 4).
+/// Legs in the order LF, RF, LH, RH.
 constexpr int kNumLegs = 4;
 inline const std::array<std::string, kNumLegs>& legNames() {
   static const std::array<std::string, kNumLegs> kNames{"LF", "RF", "LH", "RH"};

@@ -30,12 +30,12 @@ std::string toString(GammaForm form);
 std::optional<GammaForm> gammaFormFromString(const std::string& name);
 
 struct AdaptiveWeightOptions {
-  /// Default isotropic, chosen on the tuning sequences (docs/legs.md, "Choosing the weight"):
-  /// the paper's form left the forward axis at weight 1 and was worse than vio on large motion.
+  /// Isotropic by default (docs/legs.md, "Why the defaults"): the paper's form leaves the
+  /// forward axis at weight 1.
   GammaForm form = GammaForm::kIsotropic;
   /// reference variance sum [px^2]: Lambda = lambda_ref -> weight 1 (1: the paper's raw Lambda)
   double lambda_ref_px2 = 1.0;
-  double gamma_min = 10.0;  ///< clamp of sqrt(Lambda / lambda_ref), below (tuned: docs/legs.md)
+  double gamma_min = 10.0;  ///< clamp of sqrt(Lambda / lambda_ref), below (docs/legs.md)
   double gamma_max = 30.0;  ///< ... and above
   int min_frames = 3;            ///< fewer frames with motion: Gamma = I
 };

@@ -12,15 +12,13 @@
 namespace walkvio::estimator {
 
 struct SolverOptions {
-  /// Per window optimization (VINS max_num_iterations, 8 there): on the tuning sequences 5 gives
-  /// the same ATE (mean 0.0058 m against 0.0061 m at 8) at 5/8 of the solver time. 4 matched 5
-  /// on the tuning means too, but doubled single runs of the benchmark (docs/speed.md): kept at 5.
+  /// Per window optimization (VINS max_num_iterations, 8 there): 5 reaches the same accuracy at
+  /// 5/8 of the solver time (docs/speed.md).
   int max_num_iterations = 5;
   double max_solver_time_s = 0.04;     ///< wall-time budget per optimization (VINS max_solver_time)
   /// Stop when an iteration lowers the cost by less than this fraction (Ceres'
-  /// function_tolerance). Its default 1e-6 never stopped a window before max_num_iterations; at
-  /// 1e-4 a walk-vio window takes 3.7 iterations (the slip gate's re-solve included) at the same
-  /// ATE on the tuning sequences; 1e-3 (3.0) lost accuracy after an IMU gap (docs/speed.md).
+  /// function_tolerance). Ceres' 1e-6 never ends a window's solve early; 1e-4 ends most of them
+  /// early at the same accuracy, 1e-3 loses accuracy after an IMU gap (docs/speed.md).
   double function_tolerance = 1e-4;
   double reprojection_huber_px = 1.0;  ///< Huber threshold on the weighted reprojection residual
   double reprojection_sigma_px = 1.5;  ///< pixel noise behind the reprojection weight focal/sigma
@@ -65,10 +63,10 @@ enum class RobustLoss { kNone, kHuber, kCauchy };
 struct LegOptions {
   bool enabled = false;   ///< leg factors between consecutive window frames
   bool adaptive = false;  ///< weight by the walking-motion Gamma (walk-vio); else `weight`
-  /// Fixed factor on the leg residual with cameras (vio-leg): r* = weight L r_L. The noise model
-  /// L alone (weight 1) is consistent only with chi^2 / dof ~ 1; on the tuning sequences the leg
-  /// residuals at weight 1 give chi^2 / dof = 0.035 (its foot and slip allowances are for real
-  /// feet, which roll and creep), so weight = (chi^2 / dof)^(-1/2) = 5.2-5.4; 5 (docs/legs.md).
+  /// Fixed factor on the leg residual with cameras (vio-leg): r* = weight L r_L, set so that the
+  /// weighted residuals are consistent: weight = (chi^2 / dof at weight 1)^(-1/2), since L's foot
+  /// and slip allowances are for real feet, which roll and creep (docs/legs.md, "Why the
+  /// defaults").
   double weight = 5.0;
   /// The fixed factor without cameras (leg-inertial mode): the legs are then weighed only
   /// against the IMU, whose noise model is inflated separately (accel/gyro_noise_inflation).
@@ -80,7 +78,7 @@ struct LegOptions {
   RobustLoss loss = RobustLoss::kCauchy;
   /// a of the loss on the unweighted whitened 3-dof residual (the factor's loss gets a times the
   /// weight's gain, robust_loss.hpp). At 1, a Cauchy loss treats inliers (|r|^2 ~ 3) as outliers
-  /// and biased the scale by 0.5 % (README, legs); 3 keeps them near full weight.
+  /// and biases the scale; 3 keeps them near full weight (docs/legs.md, "Why the defaults").
   double loss_scale = 3.0;
   bool gate = true;         ///< drop factors with chi^2 (3 dof) above gate_chi2 (slip)
   double gate_chi2 = 11.34;                ///< p = 0.99
@@ -100,7 +98,7 @@ struct EstimatorOptions {
   /// Factors on the IMU densities (white noise and random walk) in the preintegration. The
   /// datasheet densities ignore what discrete-time preintegration of a walking robot's vibration
   /// loses (sculling between 100 Hz samples, touchdown shocks): with them the IMU is overconfident
-  /// and biases the scale by 0.2-0.4 % (README, "IMU noise"). VINS-Fusion's configs inflate by
+  /// and biases the scale (docs/architecture.md, "State and cost"). VINS-Fusion's configs inflate by
   /// 40-60x for the same reason. The gyro is inflated less: at 10x the online td is lost.
   double accel_noise_inflation = 10.0;
   double gyro_noise_inflation = 3.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The whole evaluation of one estimate against ground truth (design section 7): associate stamps,
+// The whole evaluation of one estimate against ground truth: associate stamps,
 // align, absolute errors, relative errors at 10..50 % of the ground-truth length.
 
 #include <string>

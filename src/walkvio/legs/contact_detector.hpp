@@ -1,6 +1,6 @@
 #pragma once
 // Foot contact detection from foot forces, per leg (LF RF LH RH), for the leg kinematic factor,
-// which needs each foot's contact state over a whole frame interval (design section 2.3).
+// which needs each foot's contact state over a whole frame interval.
 //
 // kFlags        the dataset's contacts.csv is used as is; this detector is not involved.
 // kForce        |f| (the norm of the body-frame force, or the magnitude when only |f| is known)

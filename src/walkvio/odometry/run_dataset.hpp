@@ -1,5 +1,5 @@
 #pragma once
-// One estimator run (design sections 5, 6): a measurement source (the calibration, the IMU, leg and
+// One estimator run: a measurement source (the calibration, the IMU, leg and
 // image streams) is fed in time order to the estimator in the requested mode, and the trajectory and
 // per-frame statistics are collected. `walkvio run` and `walkvio bench` call it on dataset folders;
 // the ROS module (src/walkvio/ros) builds the same MeasurementSource from a bag, so the run loop

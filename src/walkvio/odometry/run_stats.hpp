@@ -1,6 +1,6 @@
 #pragma once
 // The `--stats` JSON of one run: per-frame timings, feature counts, keyframe flag, leg-factor and
-// Gamma diagnostics (design section 6), and the process memory over the run when it was sampled.
+// Gamma diagnostics, and the process memory over the run when it was sampled.
 // Shared by `walkvio run` and `walkvio bench`.
 
 #include <nlohmann/json.hpp>

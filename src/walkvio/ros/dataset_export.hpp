@@ -1,6 +1,6 @@
 #pragma once
 // Between bags and dataset folders (`walkvio convert`): a measurement source written in the
-// dataset layout of design section 5, and the calibration files of a dataset copied into a
+// dataset layout of docs/sim.md, and the calibration files of a dataset copied into a
 // calibration folder (the same layout, sensor files only) that a ros config points at.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Conversions between ROS1 messages and walk-vio's records (docs/ros.md, "Topics").
+// Conversions between ROS1 messages and walk-vio's records (docs/ros.md).
 //
 //   sensor_msgs/Imu           <-> ImuSample (angular_velocity = omega_body [rad/s],
 //                                 linear_acceleration = specific force in body [m/s^2])

@@ -1,4 +1,4 @@
-# Visual front end (design 2.1): camera models, KLT tracker, stereo matching, feature motion.
+# Visual front end: camera models, KLT tracker, stereo matching, feature motion.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc video calib3d)
 
 walkvio_add_library(vision

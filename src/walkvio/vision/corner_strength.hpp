@@ -1,6 +1,6 @@
 #pragma once
 // Shi-Tomasi corner strength of an 8-bit grey image, computed only on chosen rectangles
-// (design 2.1; the detector evaluates only the free part of its mask). As cv::cornerMinEigenVal
+// (the detector evaluates only the free part of its mask). As cv::cornerMinEigenVal
 // with aperture 3: per pixel x
 //   g = (g_x, g_y) = 3x3 Sobel derivatives (reflect-101 border), in integer grey levels;
 //   M(x) = sum over the block_size x block_size box around x of [g_x^2, g_x g_y; g_x g_y, g_y^2]

@@ -1,5 +1,5 @@
 #pragma once
-// Shi-Tomasi detection under a minimum-distance mask (design 2.1). Existing tracks claim a disc of
+// Shi-Tomasi detection under a minimum-distance mask. Existing tracks claim a disc of
 // radius min_dist in order of decreasing track length; a track inside the disc of a longer one is
 // dropped, so long tracks keep priority. New corners are detected only outside all discs.
 //

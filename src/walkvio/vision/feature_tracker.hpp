@@ -1,5 +1,5 @@
 #pragma once
-// The visual front end (design 2.1), VINS-Fusion style. Per stereo frame k:
+// The visual front end, VINS-Fusion style. Per stereo frame k:
 //  1. track the features of frame k-1 into the left image k with pyramidal KLT and the
 //     forward-backward check (starting at rotation-predicted positions if a rotation is given);
 //     drop those that leave the image;

@@ -2,7 +2,7 @@
 // What the front end hands the estimator for one stereo frame k: every feature with its
 // persistent id, pixel and undistorted normalised coordinates (x, y) = (X/Z, Y/Z) in the left
 // camera and, if matched, in the right camera, its velocity in normalised coordinates per second
-// (zero in the frame that detected it), and the frame's mean pixel motion (design 2.4):
+// (zero in the frame that detected it), and the frame's mean pixel motion:
 //   d_k = 1/M sum_i (u_k,i - u_k-1,i, v_k,i - v_k-1,i)
 // over the M features tracked from frame k-1 to frame k in the left image (raw pixels).
 

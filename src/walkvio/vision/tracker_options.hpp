@@ -1,9 +1,9 @@
 #pragma once
-// Options of the KLT feature tracker (design section 2.1). Field names follow VINS-Fusion's
+// Options of the KLT feature tracker. Field names follow VINS-Fusion's
 // config keys where it has one (max_cnt, min_dist, F_threshold, flow_back, equalize); the
 // defaults are VINS-Fusion's, except that RANSAC is on (VINS-Fusion ships it switched off) and
 // that the KLT runs a 17x17 window to 0.03 px with a single-level back-check instead of 21x21 to
-// 0.01 px with two levels: half the KLT time at the same accuracy (issue 4, docs/frontend.md).
+// 0.01 px with two levels: half the KLT time at the same accuracy (docs/frontend.md).
 // The stereo sanity check and the disparity prediction are ours. docs/frontend.md lists them.
 
 namespace walkvio::vision {
