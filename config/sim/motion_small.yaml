@@ -1,6 +1,6 @@
 # Small walking motion: a trot as the Champ controller walks it. Champ holds a
 # constant body pose command, so the body barely wobbles and the gait timing never varies.
-# Keys: src/walkvio/io/motion_profile_yaml.hpp; equations: src/walkvio/sim/motion_profile.hpp.
+# Keys: src/walkvio/sim/motion_profile_yaml.hpp; equations: src/walkvio/sim/motion_profile.hpp.
 name: small
 gait:
   stance_s: 0.30            # per leg

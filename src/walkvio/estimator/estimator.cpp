@@ -10,6 +10,7 @@
 
 #include "walkvio/core/log.hpp"
 #include "walkvio/core/stopwatch.hpp"
+#include "walkvio/core/time.hpp"
 #include "walkvio/estimator/frame_prediction.hpp"
 #include "walkvio/estimator/reprojection_terms.hpp"
 #include "walkvio/estimator/window_initialization.hpp"
@@ -83,7 +84,9 @@ void Estimator::addImu(const ImuSample& sample) {
               imu_.back().t_ns);
     return;
   }
-  if (!imu_.empty() && sample.t_ns - imu_.back().t_ns > 100'000'000) {
+  // The same gap rule as the preintegration's, which inflates the interval's noise.
+  if (!imu_.empty() &&
+      sample.t_ns - imu_.back().t_ns > secondsToNs(options_.imu_noise.max_sample_gap_s)) {
     log::warn("IMU gap of {:.3f} s before {} ns: interpolating across it",
               nsToSeconds(sample.t_ns - imu_.back().t_ns), sample.t_ns);
   }

@@ -1,7 +1,7 @@
 # Large walking motion: a trot as a nonlinear MPC walks it: the single rigid
 # body model lets the body roll, pitch, heave and sway with the gait, every touchdown sends a shock
 # through the body, and stride timing and amplitudes vary from stride to stride.
-# Keys: src/walkvio/io/motion_profile_yaml.hpp; equations: src/walkvio/sim/motion_profile.hpp.
+# Keys: src/walkvio/sim/motion_profile_yaml.hpp; equations: src/walkvio/sim/motion_profile.hpp.
 name: large
 gait:
   stance_s: 0.38            # per leg
