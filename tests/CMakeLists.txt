@@ -9,3 +9,5 @@ endforeach()
 if(NOT odometry IN_LIST WALKVIO_MODULES)
   add_subdirectory(odometry)
 endif()
+# Tree-wide checks: no development history in the tree, the README's size.
+add_subdirectory(hygiene)

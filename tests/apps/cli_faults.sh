@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fault table of docs/robustness.md through the CLI (issue 11): one short generated sequence, copied
+# Fault table of docs/robustness.md through the CLI: one short generated sequence, copied
 # (hard links) per case, one fault injected, `walkvio run` on it. Each case asserts either
 #   exit 1 and an error naming the file and its line or key, or
 #   exit 0, a warning on stderr, and an ATE against ground truth below a bound.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End to end through the CLI (issue 7): `walkvio run` in every leg mode on short generated
+# End to end through the CLI: `walkvio run` in every leg mode on short generated
 # sequences, and leg-inertial on the go2 MuJoCo fixture (contact from foot forces), each with an
 # ATE bound; a leg mode on a dataset without leg0/ and vio on one without cameras are errors.
 set -u

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Vision loss and failure recovery (issue 11, docs/robustness.md), on one 14 s generated walk.
+# Vision loss and failure recovery (docs/robustness.md), on one 14 s generated walk.
 # 1. Camera blackout of 3 s: the images from 5 s to 8 s replaced by black frames (a covered lens)
 # or by copies of the last good frame (a frozen driver), run in walk-vio. Each run must
 #  - exit 0, log "vision lost ... continuing on IMU and legs" and "vision back",

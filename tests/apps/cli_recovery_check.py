@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks one camera-blackout run of cli_recovery.sh (issue 11).
+"""Checks one camera-blackout run of cli_recovery.sh.
 
 usage: cli_recovery_check.py GT_CSV EST_TUM STATS_JSON T0_S T1_S MAX_STEP_M
 

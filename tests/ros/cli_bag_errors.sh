@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10: malformed bags give exit code 1 and a message naming the bag and the topic: a
+# Malformed bags give exit code 1 and a message naming the bag and the topic: a
 # truncated file, a topic of the wrong message type, a missing topic, joint names the mapping
 # does not find.
 set -u

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10: a generated sequence written as a bag and read back gives the same trajectory as the
+# A generated sequence written as a bag and read back gives the same trajectory as the
 # folder, byte for byte (deterministic solver config): `sim --bag` (raw mono8, lz4), `convert`
 # folder -> bag (png CompressedImage), and that bag converted back to a folder. (bz2 chunks:
 # cli_bag_errors.sh, on a shorter sequence.)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10, live: roscore on a free port, walkvio_node through its launch file, `rosbag play` of a
+# Live: roscore on a free port, walkvio_node through its launch file, `rosbag play` of a
 # generated bag, the published odometry recorded and checked against ground truth (ATE bound).
 # Every wait has a timeout; the trap stops what was started. Exit 77 (skip) without ROS tools.
 set -u
