@@ -5,9 +5,5 @@ foreach(module ${WALKVIO_MODULES} apps architecture)
     add_subdirectory(${module})
   endif()
 endforeach()
-# The run loop's behaviour lock lives in tests/odometry before the odometry module exists.
-if(NOT odometry IN_LIST WALKVIO_MODULES)
-  add_subdirectory(odometry)
-endif()
 # Tree-wide checks: no development history in the tree, the README's size.
 add_subdirectory(hygiene)
