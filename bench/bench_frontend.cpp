@@ -27,6 +27,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/sim/render.hpp"
 #include "walkvio/sim/world.hpp"
 #include "walkvio/vision/feature_detection.hpp"
@@ -37,8 +38,8 @@
 namespace {
 
 namespace vision = walkvio::vision;
+using walkvio::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kRenderedFrames = 24;
 constexpr walkvio::TimeNs kFramePeriodNs = 50'000'000;
 

@@ -7,13 +7,14 @@
 #include <cmath>
 #include <vector>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/se3.hpp"
 #include "walkvio/sim/render.hpp"
 #include "walkvio/sim/world.hpp"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using walkvio::kPi;
 
 walkvio::Se3 circlePose(double angle) {
   constexpr double kRadiusM = 3.8;

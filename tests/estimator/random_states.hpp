@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/se3.hpp"
 #include "walkvio/core/so3.hpp"
 
@@ -17,7 +18,7 @@ class RandomStates {
   Eigen::Vector3d vector(double scale) {
     return Eigen::Vector3d(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale));
   }
-  Eigen::Quaterniond rotation(double max_angle = M_PI) {
+  Eigen::Quaterniond rotation(double max_angle = kPi) {
     Eigen::Vector3d axis = vector(1.0).normalized();
     return so3::expQuat(axis * uniform(0.0, max_angle));
   }

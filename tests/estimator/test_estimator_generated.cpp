@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/eval/evaluate.hpp"
 #include "walkvio/odometry/robot_config_yaml.hpp"
@@ -153,7 +154,7 @@ TEST(EstimatorOnGeneratedWalk, EstimatesTheCameraExtrinsicsOnline) {
     o.T_body_cam1 = dT * o.T_body_cam1;
   });
   const Se3 error = run.T_body_cam0_true.inverse() * run.T_body_cam0;
-  const double angle_deg = Eigen::AngleAxisd(error.quaternion()).angle() * 180.0 / M_PI;
+  const double angle_deg = Eigen::AngleAxisd(error.quaternion()).angle() * 180.0 / kPi;
   std::cout << "extrinsics error after the run: " << angle_deg << " deg, "
             << error.translation().norm() << " m (start 1 deg, 0.01 m)\n";
   EXPECT_LT(angle_deg, 0.5);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "random_states.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/estimator/factors/reprojection_factor.hpp"
 #include "walkvio/estimator/jacobian_check.hpp"
 #include "walkvio/estimator/manifolds/pose_manifold.hpp"
@@ -83,7 +84,7 @@ TEST(Reprojection, ResidualIsContinuousThroughInfiniteDepthAndUndefinedBehindThe
 
   // The observing camera turned by pi about its x axis looks the other way.
   const Se3 turned =
-      s.T_b_c1 * Se3(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())),
+      s.T_b_c1 * Se3(Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX())),
                      Eigen::Vector3d::Zero());
   Eigen::Vector2d r;
   EXPECT_FALSE(

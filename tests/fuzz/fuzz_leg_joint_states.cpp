@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fuzz_input.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/leg_data.hpp"
 
@@ -33,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < legs->joints.size(); ++i) {
       const JointState& s = legs->joints[i];
       fuzz::require(s.position_rad.size() == 12, "wrong joint count");
-      fuzz::require(s.position_rad.allFinite() && s.position_rad.cwiseAbs().maxCoeff() <= 2 * M_PI,
+      fuzz::require(s.position_rad.allFinite() && s.position_rad.cwiseAbs().maxCoeff() <= 2 * kPi,
                     "joint position not finite or beyond 2 pi");
       fuzz::require(s.velocity_rad_s.size() == 0 || s.velocity_rad_s.size() == 12,
                     "wrong velocity count");

@@ -6,14 +6,15 @@
 
 #include <cmath>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/core/types.hpp"
 
 namespace walkvio::testing {
 
 struct Scenario {
-  double r = 3.8, w = 0.4 / 3.8, h = 0.5, A = 0.01, W = 2.0 * M_PI * 1.8, phi = 0.03, th = 0.02;
-  double B = 0.0, V = 2.0 * M_PI * 0.9;  ///< horizontal sway [m], [rad/s]
+  double r = 3.8, w = 0.4 / 3.8, h = 0.5, A = 0.01, W = 2.0 * kPi * 1.8, phi = 0.03, th = 0.02;
+  double B = 0.0, V = 2.0 * kPi * 0.9;  ///< horizontal sway [m], [rad/s]
   Eigen::Vector3d g_world{0.0, 0.0, -9.81};
 
   Eigen::Vector3d p(double t) const {
@@ -31,7 +32,7 @@ struct Scenario {
            B * V * V * Eigen::Vector3d(std::sin(V * t), std::cos(V * t + 0.3), 0.0);
   }
   Eigen::Matrix3d R(double t) const {
-    return so3::rotZ(w * t + M_PI / 2) * Rx(phi * std::sin(W * t)) * Ry(th * std::cos(W * t));
+    return so3::rotZ(w * t + kPi / 2) * Rx(phi * std::sin(W * t)) * Ry(th * std::cos(W * t));
   }
   /// omega_body = Ry^T Rx^T (da/dt) e_z + Ry^T (db/dt) e_x + (dc/dt) e_y for R = Rz(a) Rx(b) Ry(c).
   Eigen::Vector3d omegaBody(double t) const {

@@ -15,6 +15,9 @@ det="$here/../../config/bench_deterministic.yaml"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+if [ ! -f "$golden" ] && [ "$update" != "--update" ]; then
+  echo "no golden file for compiler $compiler ($golden): skipped"; exit 77
+fi
 
 "$bin" sim --path circle --motion large --seconds 6 --seed 3 --out "$dir/circle_large" > /dev/null 2>&1 \
   || fail "sim circle_large"
@@ -32,9 +35,6 @@ for seq in circle_large figure8_small; do
   for mode in vio vio-leg walk-vio leg-inertial; do run "$dir/$seq" "$seq" "$mode"; done
 done
 run "$dir/square_blind" square_blind leg-inertial
-if [ ! -f "$golden" ] && [ "$update" != "--update" ]; then
-  echo "no golden file for compiler $compiler ($golden): skipped"; exit 77
-fi
 if [ -d "$euroc" ]; then
   run "$euroc" euroc_v101_micro vio
 else

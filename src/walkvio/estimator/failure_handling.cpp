@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/log.hpp"
 
 namespace walkvio::estimator {
@@ -70,7 +71,7 @@ std::optional<std::string> FailureMonitor::checkState(const EstimatorState& now,
   }
   const double angle_deg =
       now.T_world_body.quaternion().angularDistance(previous.T_world_body.quaternion()) * 180.0 /
-      M_PI;
+      kPi;
   if (angle_deg > f.max_rotation_jump_deg) {
     return "rotation jumped " + std::to_string(angle_deg) + " deg between frames";
   }

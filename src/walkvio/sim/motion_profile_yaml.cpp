@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "walkvio/core/math.hpp"
 #include "walkvio/io/dataset_writer_format.hpp"
 #include "walkvio/io/yaml_reader.hpp"
 
@@ -14,7 +15,7 @@ using io::YamlNode;
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = kPi / 180.0;
 
 /// One map of the profile: every key required; unknown keys are reported first (a misspelt key
 /// reads better as "unknown" than as the correct key "missing").
