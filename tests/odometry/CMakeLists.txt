@@ -4,6 +4,7 @@ walkvio_add_test(test_odometry
   SOURCES
     test_config_loader.cpp
     test_config_defaults.cpp
+    test_config_loader_nulls.cpp
     test_yaml_keys.cpp
     test_camera_yaml.cpp
     test_robot_config_yaml.cpp

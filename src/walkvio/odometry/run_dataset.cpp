@@ -1,11 +1,14 @@
 #include "walkvio/odometry/run_dataset.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
@@ -59,6 +62,124 @@ void applyImuNoise(const MeasurementSource& source, estimator::EstimatorOptions&
   options.imu_noise = noise;
 }
 
+/// Throws unless the source has the cameras and legs the mode needs.
+void requireModeInputs(const MeasurementSource& source, RunMode mode) {
+  if (!source.cameras && mode != RunMode::kLegInertial) {
+    throw InvalidArgument(source.name + ": no cameras; mode " + toString(mode) +
+                          " needs them (use --mode leg-inertial)");
+  }
+  if (usesLegs(mode) && !source.legs) {
+    throw InvalidArgument(source.name + ": mode " + toString(mode) +
+                          " needs leg data, this source has none");
+  }
+}
+
+/// The readers' text tables (364 MB for the 240001 rows of a 10-minute joint_states.csv) are
+/// freed by now, but glibc keeps the pages: hand them back before the run instead of carrying
+/// the loading peak as resident memory to the end.
+void releaseFreedMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
+/// The stamps of the window frames: the stereo frames', or for leg-inertial a fixed clock at
+/// `frame_rate_hz` over the IMU's time span.
+std::vector<TimeNs> frameStamps(const MeasurementSource& source, bool use_cameras,
+                                double frame_rate_hz) {
+  std::vector<TimeNs> stamps;
+  if (use_cameras) {
+    stamps = source.frame_stamps;
+    if (stamps.empty() || !source.load_frame) {
+      throw InvalidArgument(source.frames_origin + ": no stereo images");
+    }
+    return stamps;
+  }
+  const std::vector<ImuSample>& imu = source.imu;
+  const TimeNs period = secondsToNs(1.0 / frame_rate_hz);
+  for (TimeNs t = imu.front().t_ns + period; t <= imu.back().t_ns; t += period) {
+    stamps.push_back(t);
+  }
+  if (stamps.empty()) throw ParseError(source.imu_origin, "too short");
+  return stamps;
+}
+
+/// A stereo pipeline with the source's cameras, or (leg-inertial) one without images.
+std::unique_ptr<VioPipeline> makePipeline(const MeasurementSource& source, const Config& config,
+                                          bool use_cameras) {
+  if (!use_cameras) return std::make_unique<VioPipeline>(config.estimator, config.pipeline);
+  return std::make_unique<VioPipeline>(
+      config.estimator, config.tracker, vision::CameraModel(source.cameras->cam0.intrinsics),
+      vision::CameraModel(source.cameras->cam1.intrinsics), config.pipeline);
+}
+
+/// Feeds the IMU, joint and contact streams into the pipeline merged by stamp; at equal stamps
+/// IMU before joints before contacts (and all of them before a frame at that stamp).
+class StreamMerger {
+ public:
+  StreamMerger(const std::vector<ImuSample>& imu, const LegInputs& legs, VioPipeline& pipeline)
+      : imu_(imu), legs_(legs), pipeline_(pipeline) {}
+
+  /// Every sample not yet fed with a stamp <= t.
+  void feedUntil(TimeNs t) {
+    constexpr TimeNs kNever = std::numeric_limits<TimeNs>::max();
+    for (;;) {
+      const TimeNs ti = k_imu_ < imu_.size() ? imu_[k_imu_].t_ns : kNever;
+      const TimeNs tj = k_joint_ < legs_.joints.size() ? legs_.joints[k_joint_].t_ns : kNever;
+      const TimeNs tc =
+          k_contact_ < legs_.contacts.size() ? legs_.contacts[k_contact_].t_ns : kNever;
+      const TimeNs next = std::min({ti, tj, tc});
+      if (next > t) return;
+      if (ti == next) {
+        pipeline_.addImu(imu_[k_imu_++]);
+      } else if (tj == next) {
+        pipeline_.addJoints(legs_.joints[k_joint_++]);
+      } else {
+        pipeline_.addContact(legs_.contacts[k_contact_++]);
+      }
+    }
+  }
+
+ private:
+  const std::vector<ImuSample>& imu_;
+  const LegInputs& legs_;
+  VioPipeline& pipeline_;
+  std::size_t k_imu_ = 0, k_joint_ = 0, k_contact_ = 0;
+};
+
+/// Feeds the frames up to request.max_seconds after the first (all when 0), each after the
+/// samples up to its stamp, reporting progress. Returns the stamp of the last frame fed.
+TimeNs feedFrames(const MeasurementSource& source, const RunRequest& request, bool use_cameras,
+                  const std::vector<TimeNs>& frame_stamps, StreamMerger& merger,
+                  VioPipeline& pipeline) {
+  const TimeNs t_start = frame_stamps.front();
+  const TimeNs t_end =
+      request.max_seconds > 0 ? t_start + secondsToNs(request.max_seconds) : frame_stamps.back();
+  std::size_t num_frames = 0;
+  while (num_frames < frame_stamps.size() && frame_stamps[num_frames] <= t_end) ++num_frames;
+  std::optional<FramePrefetcher> prefetcher;
+  if (use_cameras && request.prefetch_frames > 0) {
+    prefetcher.emplace(source.load_frame, 0, num_frames, request.prefetch_frames);
+  }
+  TimeNs t_last = t_start;
+  for (std::size_t f = 0; f < num_frames; ++f) {
+    const TimeNs t = frame_stamps[f];
+    merger.feedUntil(t);
+    if (use_cameras) {
+      const StereoPair pair = prefetcher ? prefetcher->next() : source.load_frame(f);
+      pipeline.addStereo(t, pair.first, pair.second);
+    } else {
+      pipeline.addBlindFrame(t);
+    }
+    t_last = t;
+    if (request.on_progress) {
+      request.on_progress(static_cast<double>(t - t_start) /
+                          static_cast<double>(std::max<TimeNs>(1, t_end - t_start)));
+    }
+  }
+  return t_last;
+}
+
 }  // namespace
 
 Config runConfig(const MeasurementSource& source, const RunRequest& request) {
@@ -90,47 +211,17 @@ Config runConfig(const MeasurementSource& source, const RunRequest& request) {
 }
 
 RunOutput runMeasurements(const MeasurementSource& source, const RunRequest& request) {
+  requireModeInputs(source, request.mode);
   const bool use_cameras = source.cameras.has_value() && request.mode != RunMode::kLegInertial;
-  if (!source.cameras && request.mode != RunMode::kLegInertial) {
-    throw InvalidArgument(source.name + ": no cameras; mode " + toString(request.mode) +
-                          " needs them (use --mode leg-inertial)");
-  }
-  if (usesLegs(request.mode) && !source.legs) {
-    throw InvalidArgument(source.name + ": mode " + toString(request.mode) +
-                          " needs leg data, this source has none");
-  }
   const Config config = runConfig(source, request);
-  const estimator::EstimatorOptions& options = config.estimator;
-  const std::vector<ImuSample>& imu = source.imu;
-  if (imu.empty()) throw InvalidArgument(source.imu_origin + ": no IMU samples");
+  if (source.imu.empty()) throw InvalidArgument(source.imu_origin + ": no IMU samples");
   LegInputs legs_in;
   if (usesLegs(request.mode)) legs_in = legInputs(*source.legs, config.contact);
-#if defined(__GLIBC__)
-  // The readers' text tables (364 MB for the 240001 rows of a 10-minute joint_states.csv) are
-  // freed by now, but glibc keeps the pages: hand them back before the run instead of carrying
-  // the loading peak as resident memory to the end.
-  malloc_trim(0);
-#endif
+  releaseFreedMemory();
 
-  std::unique_ptr<odometry::VioPipeline> pipeline;
-  std::vector<TimeNs> frame_stamps;
-  if (use_cameras) {
-    frame_stamps = source.frame_stamps;
-    if (frame_stamps.empty() || !source.load_frame) {
-      throw InvalidArgument(source.frames_origin + ": no stereo images");
-    }
-    pipeline = std::make_unique<odometry::VioPipeline>(
-        options, config.tracker, vision::CameraModel(source.cameras->cam0.intrinsics),
-        vision::CameraModel(source.cameras->cam1.intrinsics), config.pipeline);
-  } else {
-    // leg-inertial: window frames on a fixed clock over the IMU's time span.
-    const TimeNs period = secondsToNs(1.0 / options.legs.frame_rate_hz);
-    for (TimeNs t = imu.front().t_ns + period; t <= imu.back().t_ns; t += period) {
-      frame_stamps.push_back(t);
-    }
-    if (frame_stamps.empty()) throw ParseError(source.imu_origin, "too short");
-    pipeline = std::make_unique<odometry::VioPipeline>(options, config.pipeline);
-  }
+  const std::vector<TimeNs> frame_stamps =
+      frameStamps(source, use_cameras, config.estimator.legs.frame_rate_hz);
+  const std::unique_ptr<VioPipeline> pipeline = makePipeline(source, config, use_cameras);
   if (legs_in.kinematics) pipeline->setLegKinematics(legs_in.kinematics);
 
   RunOutput output;
@@ -140,53 +231,11 @@ RunOutput runMeasurements(const MeasurementSource& source, const RunRequest& req
     output.frames.push_back(f);
   });
 
-  const TimeNs t_start = frame_stamps.front();
-  const TimeNs t_end = request.max_seconds > 0 ? t_start + secondsToNs(request.max_seconds)
-                                               : frame_stamps.back();
   const Stopwatch wall_time;
-  // Merge the streams by stamp; at equal stamps IMU, joints and contacts precede the frame.
-  std::size_t k_imu = 0, k_joint = 0, k_contact = 0;
-  const auto feedUntil = [&](TimeNs t) {
-    constexpr TimeNs kNever = std::numeric_limits<TimeNs>::max();
-    for (;;) {
-      const TimeNs ti = k_imu < imu.size() ? imu[k_imu].t_ns : kNever;
-      const TimeNs tj = k_joint < legs_in.joints.size() ? legs_in.joints[k_joint].t_ns : kNever;
-      const TimeNs tc =
-          k_contact < legs_in.contacts.size() ? legs_in.contacts[k_contact].t_ns : kNever;
-      const TimeNs next = std::min({ti, tj, tc});
-      if (next > t) return;
-      if (ti == next) {
-        pipeline->addImu(imu[k_imu++]);
-      } else if (tj == next) {
-        pipeline->addJoints(legs_in.joints[k_joint++]);
-      } else {
-        pipeline->addContact(legs_in.contacts[k_contact++]);
-      }
-    }
-  };
-  TimeNs t_last = t_start;
-  std::size_t num_frames = 0;
-  while (num_frames < frame_stamps.size() && frame_stamps[num_frames] <= t_end) ++num_frames;
-  std::optional<FramePrefetcher> prefetcher;
-  if (use_cameras && request.prefetch_frames > 0) {
-    prefetcher.emplace(source.load_frame, 0, num_frames, request.prefetch_frames);
-  }
-  for (std::size_t f = 0; f < num_frames; ++f) {
-    const TimeNs t = frame_stamps[f];
-    feedUntil(t);
-    if (use_cameras) {
-      const StereoPair pair = prefetcher ? prefetcher->next() : source.load_frame(f);
-      pipeline->addStereo(t, pair.first, pair.second);
-    } else {
-      pipeline->addBlindFrame(t);
-    }
-    t_last = t;
-    if (request.on_progress) {
-      request.on_progress(static_cast<double>(t - t_start) /
-                          static_cast<double>(std::max<TimeNs>(1, t_end - t_start)));
-    }
-  }
-  feedUntil(t_last + secondsToNs(options.legs.wait_for_data_s) + 100'000'000);
+  StreamMerger merger(source.imu, legs_in, *pipeline);
+  const TimeNs t_start = frame_stamps.front();
+  const TimeNs t_last = feedFrames(source, request, use_cameras, frame_stamps, merger, *pipeline);
+  merger.feedUntil(t_last + secondsToNs(config.estimator.legs.wait_for_data_s) + 100'000'000);
   pipeline->flush();
   output.wall_s = wall_time.elapsedS();
   output.data_s = nsToSeconds(t_last - t_start);
