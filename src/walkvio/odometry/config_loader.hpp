@@ -9,8 +9,10 @@
 //    max_cnt, min_dist, F_threshold, flow_back, equalize, max_solver_time, max_num_iterations,
 //    keyframe_parallax, acc_n, gyr_n, acc_w, gyr_w, g_norm, use_imu, estimate_extrinsic, estimate_td, td,
 //    body_T_cam0, body_T_cam1; its ROS, output and calibration-file keys are accepted and ignored.
-// Only the keys present change the Config the file is read over. Unknown or ill-typed keys throw
-// walkvio::ConfigError naming the file and the (dotted) key.
+// Both are read with io::YamlNode. Only the keys present change the Config the file is read over;
+// a key set to null / ~ (or left empty) keeps its value, with a warning naming the file, line and
+// key. Unknown, ill-typed or non-finite values throw walkvio::ConfigError naming the file, the
+// (dotted) key and the line.
 
 #include <string>
 
