@@ -7,6 +7,48 @@
 
 namespace walkvio::imu {
 
+namespace {
+
+/// Noise input matrix G of the midpoint step for the inputs [n_a, n_g, n_ba, n_bg].
+inline Eigen::Matrix<double, 15, 12> noiseInputMatrix(const Eigen::Matrix3d& R0,
+                                                      const Eigen::Matrix3d& R1,
+                                                      const Eigen::Vector3d& a1,
+                                                      const Eigen::Matrix3d& Jr_dt, double dt,
+                                                      double half_dt2) {
+  using so3::hat;
+  Eigen::Matrix<double, 15, 12> G = Eigen::Matrix<double, 15, 12>::Zero();
+  const Eigen::Matrix3d dacc_dna = 0.5 * (R0 + R1);
+  const Eigen::Matrix3d dacc_dng = -0.5 * R1 * hat(a1) * Jr_dt;
+  G.block<3, 3>(kP, 0) = half_dt2 * dacc_dna;
+  G.block<3, 3>(kP, 3) = half_dt2 * dacc_dng;
+  G.block<3, 3>(kR, 3) = Jr_dt;
+  G.block<3, 3>(kV, 0) = dt * dacc_dna;
+  G.block<3, 3>(kV, 3) = dt * dacc_dng;
+  G.block<3, 3>(kBa, 6) = Eigen::Matrix3d::Identity();
+  G.block<3, 3>(kBg, 9) = Eigen::Matrix3d::Identity();
+  return G;
+}
+
+/// Discrete noise variances [sa2 x3, sg2 x3, sba2 x3, sbg2 x3] of one interval; sa2 also returned.
+inline Eigen::Matrix<double, 12, 1> noiseDiagonal(const ImuNoise& noise, double dt, double gap_s,
+                                                  double& sa2) {
+  Eigen::Matrix<double, 12, 1> q_diag;
+  sa2 = noise.accel_noise_density * noise.accel_noise_density / dt;
+  double sg2 = noise.gyro_noise_density * noise.gyro_noise_density / dt;
+  const double gap = std::max(gap_s, dt);
+  if (gap > noise.max_sample_gap_s) {
+    // Inside a gap the interpolated motion is a guess, off by an unknown mean error.
+    sa2 = std::max(sa2, noise.gap_accel_sigma * noise.gap_accel_sigma * gap / dt);
+    sg2 = std::max(sg2, noise.gap_gyro_sigma * noise.gap_gyro_sigma * gap / dt);
+  }
+  const double sba2 = noise.accel_random_walk * noise.accel_random_walk * dt;
+  const double sbg2 = noise.gyro_random_walk * noise.gyro_random_walk * dt;
+  q_diag << sa2, sa2, sa2, sg2, sg2, sg2, sba2, sba2, sba2, sbg2, sbg2, sbg2;
+  return q_diag;
+}
+
+}  // namespace
+
 Preintegration::Preintegration(const ImuSample& first, const Eigen::Vector3d& accel_bias,
                                const Eigen::Vector3d& gyro_bias, const ImuNoise& noise)
     : noise_(noise), accel_bias_(accel_bias), gyro_bias_(gyro_bias), samples_{first} {
@@ -84,28 +126,9 @@ void Preintegration::propagate(const ImuSample& from, const ImuSample& to, doubl
   F.block<3, 3>(kV, kBg) = dt * dacc_dbg;
 
   // Noise inputs [n_a, n_g, n_ba, n_bg] over the interval.
-  Eigen::Matrix<double, 15, 12> G = Eigen::Matrix<double, 15, 12>::Zero();
-  const Eigen::Matrix3d dacc_dna = 0.5 * (R0 + R1);
-  const Eigen::Matrix3d dacc_dng = -0.5 * R1 * hat(a1) * Jr_dt;
-  G.block<3, 3>(kP, 0) = half_dt2 * dacc_dna;
-  G.block<3, 3>(kP, 3) = half_dt2 * dacc_dng;
-  G.block<3, 3>(kR, 3) = Jr_dt;
-  G.block<3, 3>(kV, 0) = dt * dacc_dna;
-  G.block<3, 3>(kV, 3) = dt * dacc_dng;
-  G.block<3, 3>(kBa, 6) = Eigen::Matrix3d::Identity();
-  G.block<3, 3>(kBg, 9) = Eigen::Matrix3d::Identity();
-  Eigen::Matrix<double, 12, 1> q_diag;
-  double sa2 = noise_.accel_noise_density * noise_.accel_noise_density / dt;
-  double sg2 = noise_.gyro_noise_density * noise_.gyro_noise_density / dt;
-  const double gap = std::max(gap_s, dt);
-  if (gap > noise_.max_sample_gap_s) {
-    // Inside a gap the interpolated motion is a guess, off by an unknown mean error.
-    sa2 = std::max(sa2, noise_.gap_accel_sigma * noise_.gap_accel_sigma * gap / dt);
-    sg2 = std::max(sg2, noise_.gap_gyro_sigma * noise_.gap_gyro_sigma * gap / dt);
-  }
-  const double sba2 = noise_.accel_random_walk * noise_.accel_random_walk * dt;
-  const double sbg2 = noise_.gyro_random_walk * noise_.gyro_random_walk * dt;
-  q_diag << sa2, sa2, sa2, sg2, sg2, sg2, sba2, sba2, sba2, sbg2, sbg2, sbg2;
+  const Eigen::Matrix<double, 15, 12> G = noiseInputMatrix(R0, R1, a1, Jr_dt, dt, half_dt2);
+  double sa2 = 0.0;
+  const Eigen::Matrix<double, 12, 1> q_diag = noiseDiagonal(noise_, dt, gap_s, sa2);
 
   jacobian_ = F * jacobian_;
   covariance_ = F * covariance_ * F.transpose() + G * q_diag.asDiagonal() * G.transpose();

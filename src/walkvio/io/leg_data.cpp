@@ -164,28 +164,30 @@ std::vector<std::string> jointColumnNames(const std::string& file,
   return names;
 }
 
-std::vector<JointState> readJointStates(const std::string& file, const LegSensorInfo& sensor,
-                                        const std::vector<std::string>& joint_order,
-                                        TableReadCounts& counts) {
-  std::vector<TableRow> rows = readTable(file, Separator::kComma);
-  const std::vector<std::string> names = jointColumnNames(file, rows, sensor, joint_order);
-  dropIncompleteLastRow(rows, names.size() + 1, file);
-  const std::map<std::string, std::size_t> index = columnIndex(names, file);
+/// Value-column numbers (1-based in the row) of each joint's position and, if any, velocity.
+struct JointColumns {
+  std::vector<std::size_t> position;
+  std::vector<std::size_t> velocity;  // empty when the file has no velocities
+};
 
+/// Looks up every joint of joint_order in the header index; all or none must have a `_vel` column.
+JointColumns jointValueColumns(const std::map<std::string, std::size_t>& index,
+                               const std::vector<std::string>& joint_order,
+                               const std::string& file) {
   const std::size_t n = joint_order.size();
-  std::vector<std::size_t> position_column(n);
-  std::vector<std::size_t> velocity_column;
+  JointColumns columns;
+  columns.position.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const auto it = index.find(joint_order[j]);
     if (it == index.end()) {
       throw ParseError(file, kHeaderLine,
                        "joint '" + joint_order[j] + "' of the robot config has no column");
     }
-    position_column[j] = it->second;
+    columns.position[j] = it->second;
     const auto vel = index.find(joint_order[j] + "_vel");
-    if (vel != index.end()) velocity_column.push_back(vel->second);
+    if (vel != index.end()) columns.velocity.push_back(vel->second);
   }
-  if (!velocity_column.empty() && velocity_column.size() != n) {
+  if (!columns.velocity.empty() && columns.velocity.size() != n) {
     for (const std::string& joint : joint_order) {
       if (index.count(joint + "_vel") == 0) {
         throw ParseError(file, kHeaderLine,
@@ -193,6 +195,49 @@ std::vector<JointState> readJointStates(const std::string& file, const LegSensor
       }
     }
   }
+  return columns;
+}
+
+/// Throws when a joint position exceeds 2 pi in magnitude (the angles are likely in degrees).
+void checkJointPositionRange(const std::vector<double>& values, const TableRow& row,
+                             const JointColumns& columns,
+                             const std::vector<std::string>& joint_order, const std::string& file) {
+  for (std::size_t j = 0; j < joint_order.size(); ++j) {
+    const double q = values[columns.position[j] - 2];
+    if (std::abs(q) > kTwoPi) {
+      throw ParseError(file, row.line,
+                       "column " + std::to_string(columns.position[j]) + " (joint '" +
+                           joint_order[j] + "') = " + row.fields[columns.position[j] - 1] +
+                           ": |position| > 2 pi rad; are the angles in degrees? "
+                           "joint_states.csv holds radians");
+    }
+  }
+}
+
+/// Copies the n joint positions (and velocities, when the file has them) of a parsed row into s.
+void fillJointState(const std::vector<double>& values, const JointColumns& columns, std::size_t n,
+                    JointState& s) {
+  s.position_rad.resize(static_cast<Eigen::Index>(n));
+  for (std::size_t j = 0; j < n; ++j) {
+    s.position_rad[static_cast<Eigen::Index>(j)] = values[columns.position[j] - 2];
+  }
+  if (!columns.velocity.empty()) {
+    s.velocity_rad_s.resize(static_cast<Eigen::Index>(n));
+    for (std::size_t j = 0; j < n; ++j) {
+      s.velocity_rad_s[static_cast<Eigen::Index>(j)] = values[columns.velocity[j] - 2];
+    }
+  }
+}
+
+std::vector<JointState> readJointStates(const std::string& file, const LegSensorInfo& sensor,
+                                        const std::vector<std::string>& joint_order,
+                                        TableReadCounts& counts) {
+  std::vector<TableRow> rows = readTable(file, Separator::kComma);
+  const std::vector<std::string> names = jointColumnNames(file, rows, sensor, joint_order);
+  dropIncompleteLastRow(rows, names.size() + 1, file);
+  const std::map<std::string, std::size_t> index = columnIndex(names, file);
+  const std::size_t n = joint_order.size();
+  const JointColumns columns = jointValueColumns(index, joint_order, file);
 
   std::vector<JointState> joints;
   joints.reserve(rows.size());
@@ -206,28 +251,8 @@ std::vector<JointState> readJointStates(const std::string& file, const LegSensor
     s.t_ns = parseInt64(row.fields[0], file, row.line, 1);
     const bool finite = parseValues(row, file, values);
     if (finite) {
-      for (std::size_t j = 0; j < n; ++j) {
-        const double q = values[position_column[j] - 2];
-        if (std::abs(q) > kTwoPi) {
-          throw ParseError(file, row.line,
-                           "column " + std::to_string(position_column[j]) + " (joint '" +
-                               joint_order[j] + "') = " + row.fields[position_column[j] - 1] +
-                               ": |position| > 2 pi rad; are the angles in degrees? "
-                               "joint_states.csv holds radians");
-        }
-      }
-    }
-    if (finite) {
-      s.position_rad.resize(static_cast<Eigen::Index>(n));
-      for (std::size_t j = 0; j < n; ++j) {
-        s.position_rad[static_cast<Eigen::Index>(j)] = values[position_column[j] - 2];
-      }
-      if (!velocity_column.empty()) {
-        s.velocity_rad_s.resize(static_cast<Eigen::Index>(n));
-        for (std::size_t j = 0; j < n; ++j) {
-          s.velocity_rad_s[static_cast<Eigen::Index>(j)] = values[velocity_column[j] - 2];
-        }
-      }
+      checkJointPositionRange(values, row, columns, joint_order, file);
+      fillJointState(values, columns, n, s);
     }
     keepRow(finite, s, row, next, file, joints, kept_lines, counts);
   }

@@ -88,6 +88,30 @@ std::array<double, kNumLegs> ContactDetector::kinematicLogOdds(
   return k;
 }
 
+ContactDetector::HysteresisInput ContactDetector::hysteresisInput(const FootForces& forces,
+                                                                  const FootKinematics* kinematics,
+                                                                  bool first) const {
+  HysteresisInput in;
+  std::array<double, kNumLegs>& value = in.value;
+  if (options_.source == ContactSource::kForce) {
+    for (std::size_t l = 0; l < value.size(); ++l) value[l] = forces.force_body_N[l].norm();
+    in.on = options_.force_on_N;
+    in.off = options_.force_off_N;
+    in.initial = 0.5 * (in.on + in.off);
+  } else {
+    const std::array<double, kNumLegs> force_term = forceLogOdds(forces);
+    std::array<double, kNumLegs> kinematic_term{};
+    if (kinematics != nullptr) kinematic_term = kinematicLogOdds(force_term, *kinematics, first);
+    for (std::size_t l = 0; l < value.size(); ++l) {
+      value[l] = sigmoid(force_term[l] + kinematic_term[l]);
+    }
+    in.on = options_.probability_threshold + 0.5 * options_.probability_band;
+    in.off = options_.probability_threshold - 0.5 * options_.probability_band;
+    in.initial = options_.probability_threshold;
+  }
+  return in;
+}
+
 ContactState ContactDetector::step(const FootForces& forces, const FootKinematics* kinematics) {
   if (options_.source == ContactSource::kFlags) {
     throw InvalidArgument(
@@ -99,27 +123,11 @@ ContactState ContactDetector::step(const FootForces& forces, const FootKinematic
   const bool first = !last_t_ns_;
   last_t_ns_ = forces.t_ns;
 
-  // Per leg: the value the hysteresis acts on and its start / end / first-sample levels.
-  std::array<double, kNumLegs> value{};
-  double on = 0.0;
-  double off = 0.0;
-  double initial = 0.0;
-  if (options_.source == ContactSource::kForce) {
-    for (std::size_t l = 0; l < value.size(); ++l) value[l] = forces.force_body_N[l].norm();
-    on = options_.force_on_N;
-    off = options_.force_off_N;
-    initial = 0.5 * (on + off);
-  } else {
-    const std::array<double, kNumLegs> force_term = forceLogOdds(forces);
-    std::array<double, kNumLegs> kinematic_term{};
-    if (kinematics != nullptr) kinematic_term = kinematicLogOdds(force_term, *kinematics, first);
-    for (std::size_t l = 0; l < value.size(); ++l) {
-      value[l] = sigmoid(force_term[l] + kinematic_term[l]);
-    }
-    on = options_.probability_threshold + 0.5 * options_.probability_band;
-    off = options_.probability_threshold - 0.5 * options_.probability_band;
-    initial = options_.probability_threshold;
-  }
+  const HysteresisInput input = hysteresisInput(forces, kinematics, first);
+  const std::array<double, kNumLegs>& value = input.value;
+  const double on = input.on;
+  const double off = input.off;
+  const double initial = input.initial;
 
   const auto hold_ns = static_cast<TimeNs>(std::llround(options_.min_hold_s * 1e9));
   ContactState out;

@@ -79,7 +79,18 @@ class ContactDetector {
   const ContactOptions& options() const { return options_; }
 
  private:
+  /// Per leg: the value the hysteresis acts on and its start / end / first-sample levels.
+  struct HysteresisInput {
+    std::array<double, kNumLegs> value{};
+    double on = 0.0;
+    double off = 0.0;
+    double initial = 0.0;
+  };
+
   ContactState step(const FootForces& forces, const FootKinematics* kinematics);
+  /// The hysteresis input of the configured source (force norm or contact probability).
+  HysteresisInput hysteresisInput(const FootForces& forces, const FootKinematics* kinematics,
+                                  bool first) const;
   std::array<double, kNumLegs> forceLogOdds(const FootForces& forces) const;
   std::array<double, kNumLegs> kinematicLogOdds(const std::array<double, kNumLegs>& force_log_odds,
                                                 const FootKinematics& kinematics, bool first) const;

@@ -59,9 +59,16 @@ void CornerStrengthMap::setImage(const cv::Mat& gray, int block_size) {
 }
 
 void CornerStrengthMap::compute(const cv::Rect& rect) {
-  const int rows = gray_.rows, cols = gray_.cols;
-  const cv::Rect n = rect & cv::Rect(0, 0, cols, rows);
+  const cv::Rect n = rect & cv::Rect(0, 0, gray_.cols, gray_.rows);
   if (n.empty()) return;
+  gradientProducts(n);
+  // Horizontal box sums, then vertical ones and lambda_min, always in the same order.
+  horizontalBoxSums(n);
+  verticalBoxSumsAndMinEigen(n);
+}
+
+void CornerStrengthMap::gradientProducts(const cv::Rect& n) {
+  const int rows = gray_.rows, cols = gray_.cols;
   const int r = block_size_ / 2;
   const int lw = n.width + 2 * r, lh = n.height + 2 * r;
   const auto lsize = static_cast<std::size_t>(lw * lh);
@@ -106,8 +113,11 @@ void CornerStrengthMap::compute(const cv::Rect& rect) {
     for (int j = 0; j < j0; ++j) mirror(j);
     for (int j = j1; j < lw; ++j) mirror(j);
   }
+}
 
-  // Horizontal box sums, then vertical ones and lambda_min, always in the same order.
+void CornerStrengthMap::horizontalBoxSums(const cv::Rect& n) {
+  const int r = block_size_ / 2;
+  const int lw = n.width + 2 * r, lh = n.height + 2 * r;
   const auto hsize = static_cast<std::size_t>(n.width * lh);
   hxx_.resize(hsize);
   hxy_.resize(hsize);
@@ -125,6 +135,10 @@ void CornerStrengthMap::compute(const cv::Rect& rect) {
     std::copy(pyy, pyy + w, qyy);
     for (int d = 1; d < block_size_; ++d) addRows(qxx, qxy, qyy, pxx + d, pxy + d, pyy + d, w);
   }
+}
+
+void CornerStrengthMap::verticalBoxSumsAndMinEigen(const cv::Rect& n) {
+  const int w = n.width;
   a_.resize(static_cast<std::size_t>(w));
   b_.resize(static_cast<std::size_t>(w));
   c_.resize(static_cast<std::size_t>(w));

@@ -31,6 +31,13 @@ class CornerStrengthMap {
   const cv::Mat& map() const { return map_; }
 
  private:
+  /// Sobel products xx_, xy_, yy_ on `clipped` grown by block_size / 2 (reflect-101 border).
+  void gradientProducts(const cv::Rect& clipped);
+  /// Horizontal box sums hxx_, hxy_, hyy_ of the products, one row per grown row.
+  void horizontalBoxSums(const cv::Rect& clipped);
+  /// Vertical box sums of the horizontal ones and lambda_min into map() over `clipped`.
+  void verticalBoxSumsAndMinEigen(const cv::Rect& clipped);
+
   cv::Mat gray_;
   cv::Mat map_;
   int block_size_ = 3;

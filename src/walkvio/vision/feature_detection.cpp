@@ -97,14 +97,24 @@ void CornerDetector::findFreeRegions(const cv::Mat& mask, const cv::Size& size) 
 
 std::vector<cv::Point2f> CornerDetector::detect(const cv::Mat& gray, const cv::Mat& mask,
                                                 int max_count, const TrackerOptions& options) {
-  std::vector<cv::Point2f> corners;
-  if (max_count <= 0 || gray.empty()) return corners;
+  if (max_count <= 0 || gray.empty()) return {};
   CV_Assert(gray.type() == CV_8UC1 &&
             (mask.empty() || (mask.type() == CV_8UC1 && mask.size() == gray.size())));
+  findFreeRegions(mask, gray.size());
+  const float max_strength = findCandidates(gray, mask, options);
+  const auto threshold =
+      static_cast<float>(static_cast<double>(max_strength) * options.quality_level);
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(),
+                     [threshold](const Candidate& c) { return !(c.strength > threshold); }),
+      candidates_.end());
+  return selectCorners(max_count, options.min_dist, gray.cols, gray.rows);
+}
+
+float CornerDetector::findCandidates(const cv::Mat& gray, const cv::Mat& mask,
+                                     const TrackerOptions& options) {
   const int rows = gray.rows, cols = gray.cols;
   const cv::Rect image(0, 0, cols, rows);
-  findFreeRegions(mask, gray.size());
-
   // One pass over the free pixels: lambda_min (computed on each region grown by one pixel, the
   // neighbours of the local-maximum test), its largest value, and the local maxima off the 1 px
   // image border. With lambda_min >= 0 and so a threshold >= 0, a pixel above the threshold is a
@@ -140,12 +150,12 @@ std::vector<cv::Point2f> CornerDetector::detect(const cv::Mat& gray, const cv::M
       }
     }
   }
-  const auto threshold =
-      static_cast<float>(static_cast<double>(max_strength) * options.quality_level);
-  candidates_.erase(
-      std::remove_if(candidates_.begin(), candidates_.end(),
-                     [threshold](const Candidate& c) { return !(c.strength > threshold); }),
-      candidates_.end());
+  return max_strength;
+}
+
+std::vector<cv::Point2f> CornerDetector::selectCorners(int max_count, int min_dist, int cols,
+                                                       int rows) {
+  std::vector<cv::Point2f> corners;
   // Strongest first, taken lazily from a heap: only the candidates examined before max_count
   // corners are accepted get ordered (a full sort of all local maxima costs more).
   const auto weaker = [](const Candidate& a, const Candidate& b) {
@@ -159,7 +169,6 @@ std::vector<cv::Point2f> CornerDetector::detect(const cv::Mat& gray, const cv::M
     return *heap_end;
   };
 
-  const int min_dist = options.min_dist;
   if (min_dist < 1) {
     while (heap_end != candidates_.begin() && static_cast<int>(corners.size()) < max_count) {
       const Candidate c = next();
@@ -178,26 +187,27 @@ std::vector<cv::Point2f> CornerDetector::detect(const cv::Mat& gray, const cv::M
     const int x = c.index % cols;
     const int y = c.index / cols;
     const int cx = x / min_dist, cy = y / min_dist;
-    bool good = true;
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid_h - 1) && good; ++gy) {
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid_w - 1) && good; ++gx) {
-        for (const cv::Point2f& p : grid_[static_cast<std::size_t>(gy * grid_w + gx)]) {
-          const float dx = static_cast<float>(x) - p.x;
-          const float dy = static_cast<float>(y) - p.y;
-          if (dx * dx + dy * dy < min_dist2) {
-            good = false;
-            break;
-          }
-        }
-      }
-    }
-    if (!good) continue;
+    if (!farFromCorners(x, y, cx, cy, grid_w, grid_h, min_dist2)) continue;
     const cv::Point2f p(static_cast<float>(x), static_cast<float>(y));
     grid_[static_cast<std::size_t>(cy * grid_w + cx)].push_back(p);
     corners.push_back(p);
     if (static_cast<int>(corners.size()) >= max_count) break;
   }
   return corners;
+}
+
+bool CornerDetector::farFromCorners(int x, int y, int cx, int cy, int grid_w, int grid_h,
+                                    float min_dist2) const {
+  for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid_h - 1); ++gy) {
+    for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid_w - 1); ++gx) {
+      for (const cv::Point2f& p : grid_[static_cast<std::size_t>(gy * grid_w + gx)]) {
+        const float dx = static_cast<float>(x) - p.x;
+        const float dy = static_cast<float>(y) - p.y;
+        if (dx * dx + dy * dy < min_dist2) return false;
+      }
+    }
+  }
+  return true;
 }
 
 }  // namespace walkvio::vision

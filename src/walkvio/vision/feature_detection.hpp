@@ -48,6 +48,14 @@ class CornerDetector {
   };
   /// Fills regions_ with rectangles covering every free pixel (the whole image without a mask).
   void findFreeRegions(const cv::Mat& mask, const cv::Size& size);
+  /// Fills candidates_ with the free local maxima of lambda_min over regions_; returns the
+  /// largest lambda_min over the free pixels.
+  float findCandidates(const cv::Mat& gray, const cv::Mat& mask, const TrackerOptions& options);
+  /// Takes up to max_count candidates, strongest first, at least min_dist apart (grid_ check).
+  std::vector<cv::Point2f> selectCorners(int max_count, int min_dist, int cols, int rows);
+  /// True when pixel (x, y) is at least min_dist from every corner in the 3x3 grid_ cells around
+  /// its cell (cx, cy).
+  bool farFromCorners(int x, int y, int cx, int cy, int grid_w, int grid_h, float min_dist2) const;
 
   CornerStrengthMap strength_;  // lambda_min, valid on the regions grown by one pixel
   std::vector<unsigned char> column_free_, all_free_, flags_;

@@ -50,6 +50,19 @@ cv::Point2f toCv(const Eigen::Vector2d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y())};
 }
 
+/// Mean pixel motion d_k over the features tracked from frame k-1 (track length >= 2).
+void setMeanPixelMotion(const std::vector<FeatureObservation>& observations, FrameFeatures& frame) {
+  Eigen::Vector2d motion_sum = Eigen::Vector2d::Zero();
+  for (const FeatureObservation& obs : observations) {
+    if (obs.track_length < 2) continue;
+    motion_sum += obs.uv_left - obs.uv_left_prev;
+    ++frame.num_motion_features;
+  }
+  if (frame.num_motion_features > 0) {
+    frame.mean_pixel_motion = motion_sum / static_cast<double>(frame.num_motion_features);
+  }
+}
+
 }  // namespace
 
 FeatureTracker::FeatureTracker(const TrackerOptions& options, const CameraModel& left_camera)
@@ -83,12 +96,8 @@ cv::Mat FeatureTracker::prepare(const cv::Mat& image, cv::Mat& buffer) {
   return buffer;
 }
 
-std::vector<FeatureTracker::Track> FeatureTracker::trackTemporal(
-    const ImagePyramid& pyramid, const Eigen::Matrix3d* R_cam_cur_prev, double dt_s,
-    std::vector<FeatureObservation>& observations, TrackerStats& stats) const {
-  std::vector<Track> tracked;
-  if (tracks_.empty() || prev_pyramid_.levels.empty()) return tracked;
-
+KltResult FeatureTracker::temporalKlt(const ImagePyramid& pyramid,
+                                      const Eigen::Matrix3d* R_cam_cur_prev) const {
   std::vector<cv::Point2f> points_prev;
   points_prev.reserve(tracks_.size());
   for (const Track& t : tracks_) points_prev.push_back(t.uv);
@@ -118,6 +127,26 @@ std::vector<FeatureTracker::Track> FeatureTracker::trackTemporal(
       klt.outcome[in_view[j]] = r.outcome[j];
     }
   }
+  return klt;
+}
+
+std::vector<bool> FeatureTracker::ransacInliers(const std::vector<Track>& tracked,
+                                                const std::vector<std::size_t>& source) const {
+  std::vector<cv::Point2f> und_prev, und_cur;
+  for (std::size_t j = 0; j < tracked.size(); ++j) {
+    und_prev.push_back(toCv(left_camera_.undistortedPixel(tracks_[source[j]].xy)));
+    und_cur.push_back(toCv(left_camera_.undistortedPixel(tracked[j].xy)));
+  }
+  return fundamentalInliers(und_prev, und_cur, options_.F_threshold, options_.ransac_confidence);
+}
+
+std::vector<FeatureTracker::Track> FeatureTracker::trackTemporal(
+    const ImagePyramid& pyramid, const Eigen::Matrix3d* R_cam_cur_prev, double dt_s,
+    std::vector<FeatureObservation>& observations, TrackerStats& stats) const {
+  std::vector<Track> tracked;
+  if (tracks_.empty() || prev_pyramid_.levels.empty()) return tracked;
+
+  const KltResult klt = temporalKlt(pyramid, R_cam_cur_prev);
 
   std::vector<std::size_t> source;  // index into tracks_ of each tracked entry
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -141,15 +170,7 @@ std::vector<FeatureTracker::Track> FeatureTracker::trackTemporal(
   }
 
   std::vector<bool> inlier(tracked.size(), true);
-  if (options_.ransac) {
-    std::vector<cv::Point2f> und_prev, und_cur;
-    for (std::size_t j = 0; j < tracked.size(); ++j) {
-      und_prev.push_back(toCv(left_camera_.undistortedPixel(tracks_[source[j]].xy)));
-      und_cur.push_back(toCv(left_camera_.undistortedPixel(tracked[j].xy)));
-    }
-    inlier =
-        fundamentalInliers(und_prev, und_cur, options_.F_threshold, options_.ransac_confidence);
-  }
+  if (options_.ransac) inlier = ransacInliers(tracked, source);
 
   std::vector<Track> kept;
   for (std::size_t j = 0; j < tracked.size(); ++j) {
@@ -231,6 +252,58 @@ FrameFeatures FeatureTracker::track(TimeNs t_ns, const cv::Mat& left, const cv::
   return process(t_ns, left, right, &R_cam_cur_prev);
 }
 
+bool FeatureTracker::isFrozen(const cv::Mat& gray) const {
+  return !prev_pyramid_.levels.empty() && prev_pyramid_.levels[0].size() == gray.size() &&
+         cv::norm(gray, prev_pyramid_.levels[0], cv::NORM_INF) == 0.0;
+}
+
+void FeatureTracker::applyMinDistance(const cv::Size& size, std::vector<Track>& tracks,
+                                      std::vector<FeatureObservation>& observations,
+                                      TrackerStats& stats) {
+  std::vector<cv::Point2f> points;
+  std::vector<int> lengths;
+  for (const Track& t : tracks) {
+    points.push_back(t.uv);
+    lengths.push_back(t.length);
+  }
+  const std::vector<bool> keep =
+      applyMinDistanceMask(points, lengths, options_.min_dist, size, mask_);
+  std::vector<Track> spaced;
+  std::vector<FeatureObservation> spaced_observations;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    if (!keep[i]) {
+      ++stats.num_rejected_mask;
+      continue;
+    }
+    spaced.push_back(tracks[i]);
+    spaced_observations.push_back(observations[i]);
+  }
+  tracks = std::move(spaced);
+  observations = std::move(spaced_observations);
+}
+
+void FeatureTracker::addNewFeatures(const cv::Mat& gray, std::vector<Track>& tracks,
+                                    std::vector<FeatureObservation>& observations,
+                                    TrackerStats& stats) {
+  const int wanted = options_.max_cnt - static_cast<int>(tracks.size());
+  for (const cv::Point2f& corner : detector_.detect(gray, mask_, wanted, options_)) {
+    const auto xy = left_camera_.pixelToNormalized(toEigen(corner));
+    if (!xy) continue;
+    Track t;
+    t.id = next_id_++;
+    t.uv = corner;
+    t.xy = *xy;
+    FeatureObservation obs;
+    obs.id = t.id;
+    obs.uv_left = toEigen(corner);
+    obs.xy_left = *xy;
+    obs.uv_left_prev = obs.uv_left;
+    tracks.push_back(t);
+    observations.push_back(obs);
+    ++stats.num_detected;
+  }
+}
+
 FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv::Mat& right,
                                       const Eigen::Matrix3d* R_cam_cur_prev) {
   FrameFeatures frame;
@@ -250,9 +323,7 @@ FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv
   }
 
   const cv::Mat gray = prepare(left, left_buffer_);
-  if (options_.detect_frozen && !prev_pyramid_.levels.empty() &&
-      prev_pyramid_.levels[0].size() == gray.size() &&
-      cv::norm(gray, prev_pyramid_.levels[0], cv::NORM_INF) == 0.0) {
+  if (options_.detect_frozen && isFrozen(gray)) {
     frame.status = FrameStatus::kFrozenImage;
     return frame;
   }
@@ -270,56 +341,13 @@ FrameFeatures FeatureTracker::process(TimeNs t_ns, const cv::Mat& left, const cv
       trackTemporal(pyramid, R_cam_cur_prev, dt_s, observations, frame.stats);
 
   // 3: minimum-distance mask (longer tracks first), then replenish.
-  std::vector<cv::Point2f> points;
-  std::vector<int> lengths;
-  for (const Track& t : tracks) {
-    points.push_back(t.uv);
-    lengths.push_back(t.length);
-  }
-  const std::vector<bool> keep =
-      applyMinDistanceMask(points, lengths, options_.min_dist, gray.size(), mask_);
-  std::vector<Track> spaced;
-  std::vector<FeatureObservation> spaced_observations;
-  for (std::size_t i = 0; i < tracks.size(); ++i) {
-    if (!keep[i]) {
-      ++frame.stats.num_rejected_mask;
-      continue;
-    }
-    spaced.push_back(tracks[i]);
-    spaced_observations.push_back(observations[i]);
-  }
-  tracks = std::move(spaced);
-  observations = std::move(spaced_observations);
+  applyMinDistance(gray.size(), tracks, observations, frame.stats);
   frame.stats.num_tracked = static_cast<int>(tracks.size());
 
-  const int wanted = options_.max_cnt - static_cast<int>(tracks.size());
-  for (const cv::Point2f& corner : detector_.detect(gray, mask_, wanted, options_)) {
-    const auto xy = left_camera_.pixelToNormalized(toEigen(corner));
-    if (!xy) continue;
-    Track t;
-    t.id = next_id_++;
-    t.uv = corner;
-    t.xy = *xy;
-    FeatureObservation obs;
-    obs.id = t.id;
-    obs.uv_left = toEigen(corner);
-    obs.xy_left = *xy;
-    obs.uv_left_prev = obs.uv_left;
-    tracks.push_back(t);
-    observations.push_back(obs);
-    ++frame.stats.num_detected;
-  }
+  addNewFeatures(gray, tracks, observations, frame.stats);
 
   // 4: mean pixel motion d_k over the features tracked from frame k-1.
-  Eigen::Vector2d motion_sum = Eigen::Vector2d::Zero();
-  for (const FeatureObservation& obs : observations) {
-    if (obs.track_length < 2) continue;
-    motion_sum += obs.uv_left - obs.uv_left_prev;
-    ++frame.num_motion_features;
-  }
-  if (frame.num_motion_features > 0) {
-    frame.mean_pixel_motion = motion_sum / static_cast<double>(frame.num_motion_features);
-  }
+  setMeanPixelMotion(observations, frame);
 
   // 5: stereo matching.
   if (frame.right_status == FrameStatus::kOk) {

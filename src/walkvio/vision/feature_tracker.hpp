@@ -82,6 +82,21 @@ class FeatureTracker {
                                    const Eigen::Matrix3d* R_cam_cur_prev, double dt_s,
                                    std::vector<FeatureObservation>& observations,
                                    TrackerStats& stats) const;
+  /// KLT of every track of tracks_ from prev_pyramid_ into `pyramid`; with R_cam_cur_prev, from
+  /// the rotated rays (a track whose ray leaves the image is kLost).
+  KltResult temporalKlt(const ImagePyramid& pyramid, const Eigen::Matrix3d* R_cam_cur_prev) const;
+  /// Fundamental-matrix RANSAC inliers among `tracked` (source: index into tracks_ of each).
+  std::vector<bool> ransacInliers(const std::vector<Track>& tracked,
+                                  const std::vector<std::size_t>& source) const;
+  /// True when `gray` equals the previous frame's image pixel for pixel (a frozen camera).
+  bool isFrozen(const cv::Mat& gray) const;
+  /// Drops the tracks (and their observations) closer than min_dist to a longer track and fills
+  /// mask_ for the detector.
+  void applyMinDistance(const cv::Size& size, std::vector<Track>& tracks,
+                        std::vector<FeatureObservation>& observations, TrackerStats& stats);
+  /// Detects new corners where mask_ allows, up to max_cnt tracks in all, and starts their tracks.
+  void addNewFeatures(const cv::Mat& gray, std::vector<Track>& tracks,
+                      std::vector<FeatureObservation>& observations, TrackerStats& stats);
   void matchStereo(const ImagePyramid& left_pyramid, const ImagePyramid& right_pyramid, double dt_s,
                    std::vector<Track>& tracks, std::vector<FeatureObservation>& observations,
                    TrackerStats& stats) const;
