@@ -9,6 +9,7 @@
 
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/log.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/io/sensor_yaml_keys.hpp"
 #include "walkvio/io/stamp_order.hpp"
 #include "walkvio/io/text_table.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kTwoPi = 2.0 * kPi;
 constexpr std::size_t kHeaderLine = 1;  // readHeaderComment reads the first line
 
 // ---- sensor.yaml -------------------------------------------------------------------------------
