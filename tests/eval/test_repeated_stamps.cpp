@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../support/fixtures.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/eval/evaluate.hpp"
 #include "walkvio/io/trajectory_io.hpp"
@@ -50,7 +51,7 @@ std::vector<std::pair<std::size_t, std::size_t>> bruteForcePairs(
 
 Se3 gtPose(double t) {
   const Eigen::Vector3d p(3.0 * std::cos(0.3 * t), 3.0 * std::sin(0.3 * t), 0.2 * std::sin(t));
-  return Se3(so3::expQuat(Eigen::Vector3d(0.05 * std::sin(t), 0.0, 0.3 * t + M_PI / 2)), p);
+  return Se3(so3::expQuat(Eigen::Vector3d(0.05 * std::sin(t), 0.0, 0.3 * t + kPi / 2)), p);
 }
 
 void expectSameStatistics(const Statistics& a, const Statistics& b, const char* what) {

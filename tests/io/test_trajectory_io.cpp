@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "../support/fixtures.hpp"
+#include "walkvio/core/math.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/core/so3.hpp"
 #include "walkvio/io/trajectory_io.hpp"
@@ -46,7 +47,7 @@ TEST(ReadTum, ParsesStampsExactlyAndNormalizesQuaternions) {
       readTumTrajectory(writeFile("ok.txt", std::string(kTumOk) + "1403638158.3 0 0 0 0 0 0 2\n"));
   ASSERT_EQ(poses.size(), 3U);
   EXPECT_EQ(poses[0].t_ns, 1403638158195096970);
-  EXPECT_NEAR(so3::yaw(poses[1].T_world_body.rotation()), M_PI / 2, 1e-12);
+  EXPECT_NEAR(so3::yaw(poses[1].T_world_body.rotation()), kPi / 2, 1e-12);
   EXPECT_NEAR(poses[2].T_world_body.quaternion().w(), 1.0, 1e-15);
 }
 
