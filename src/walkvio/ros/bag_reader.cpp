@@ -212,6 +212,91 @@ vision::CameraCalibration cameraFromInfo(const RosConfig& cfg, int cam,
   return c;
 }
 
+namespace {
+
+/// Fills `legs` (robot and calibration already set) with the joint states and the foot forces
+/// and/or contacts of the bag; throws ParseError if neither forces nor contacts are there.
+odometry::LegSource readLegs(rosbag::Bag& bag, const std::string& bag_path, const RosConfig& cfg,
+                             const std::map<std::string, std::string>& topics, odometry::LegSource legs) {
+  legs.origin = bag_path + ":" + cfg.topics.joints;
+  JointMapper mapper(cfg, legs.robot.joint_order);
+  const std::vector<std::string> joint_type{"sensor_msgs/JointState"};
+  requireTopic(bag_path, topics, cfg.topics.joints, joint_type, "joint states");
+  forEach<sensor_msgs::JointState>(bag, bag_path, cfg.topics.joints,
+                                   [&](const sensor_msgs::JointState& m) {
+                                     legs.joints.push_back(mapper.joints(m));
+                                   });
+  orderByStamp(legs.joints, bag_path, cfg.topics.joints);
+  const bool has_forces = !cfg.topics.foot_forces.empty() && topics.count(cfg.topics.foot_forces);
+  const bool has_contacts = !cfg.topics.contacts.empty() && topics.count(cfg.topics.contacts);
+  if (!has_forces && !has_contacts) {
+    throw ParseError(bag_path, "neither the foot force topic '" + cfg.topics.foot_forces +
+                                   "' nor the contact topic '" + cfg.topics.contacts +
+                                   "' is in the bag; the bag has: " + listTopics(topics));
+  }
+  if (has_forces) {
+    requireTopic(bag_path, topics, cfg.topics.foot_forces, joint_type, "foot forces");
+    forEach<sensor_msgs::JointState>(bag, bag_path, cfg.topics.foot_forces,
+                                     [&](const sensor_msgs::JointState& m) {
+                                       legs.forces.push_back(mapper.forces(m));
+                                     });
+    orderByStamp(legs.forces, bag_path, cfg.topics.foot_forces);
+  }
+  if (has_contacts) {
+    requireTopic(bag_path, topics, cfg.topics.contacts, joint_type, "contacts");
+    forEach<sensor_msgs::JointState>(bag, bag_path, cfg.topics.contacts,
+                                     [&](const sensor_msgs::JointState& m) {
+                                       legs.contacts.push_back(mapper.contacts(m));
+                                     });
+    orderByStamp(legs.contacts, bag_path, cfg.topics.contacts);
+  }
+  if (legs.joints.empty()) throw ParseError(bag_path, "topic " + cfg.topics.joints + ": no messages");
+  return legs;
+}
+
+/// Pairs the cam0/cam1 images of equal stamps into the source's frame stamps and a lazy
+/// load_frame that keeps the bag open; throws ParseError if no pair is found.
+void attachFrames(std::unique_ptr<rosbag::Bag> bag, const std::string& bag_path, const RosConfig& cfg,
+                  odometry::MeasurementSource& source) {
+  auto store = std::make_shared<FrameStore>();
+  store->path = bag_path;
+  std::map<TimeNs, rosbag::MessageInstance> right;
+  std::map<TimeNs, rosbag::MessageInstance> left;
+  try {
+    rosbag::View r_view(*bag, rosbag::TopicQuery(cfg.topics.cam1));
+    for (const rosbag::MessageInstance& m : r_view) right.emplace(imageStamp(m), m);
+    rosbag::View l_view(*bag, rosbag::TopicQuery(cfg.topics.cam0));
+    for (const rosbag::MessageInstance& m : l_view) left.emplace(imageStamp(m), m);
+  } catch (const std::exception& e) {
+    throw ParseError(bag_path, "image topics " + cfg.topics.cam0 + ", " + cfg.topics.cam1 +
+                                   ": cannot read a message: " + e.what());
+  }
+  std::size_t unpaired = 0;
+  for (const auto& [t, m] : left) {
+    const auto it = right.find(t);
+    if (it == right.end()) {
+      ++unpaired;
+      continue;
+    }
+    source.frame_stamps.push_back(t);
+    store->frames.emplace_back(m, it->second);
+  }
+  unpaired += right.size() - store->frames.size();
+  if (unpaired > 0) log::warn("{}: {} images without a partner of the same stamp", bag_path, unpaired);
+  source.frames_origin = bag_path + ":" + cfg.topics.cam0;
+  if (store->frames.empty()) {
+    throw ParseError(bag_path, "topics " + cfg.topics.cam0 + " and " + cfg.topics.cam1 +
+                                   ": no stereo pair with equal stamps");
+  }
+  store->bag = std::move(bag);
+  source.load_frame = [store](std::size_t k) {
+    const auto& [l, r] = store->frames[k];
+    return odometry::StereoPair{decode(l, store->path), decode(r, store->path)};
+  };
+}
+
+}  // namespace
+
 odometry::MeasurementSource readBag(const std::string& bag_path, const RosConfig& cfg,
                               const odometry::SourceOptions& options) {
   std::unique_ptr<rosbag::Bag> bag = openBag(bag_path);
@@ -233,81 +318,8 @@ odometry::MeasurementSource readBag(const std::string& bag_path, const RosConfig
   orderByStamp(source.imu, bag_path, cfg.topics.imu);
   if (source.imu.empty()) throw ParseError(bag_path, "topic " + cfg.topics.imu + ": no IMU messages");
 
-  if (options.legs) {
-    odometry::LegSource legs = std::move(*source.legs);
-    legs.origin = bag_path + ":" + cfg.topics.joints;
-    JointMapper mapper(cfg, legs.robot.joint_order);
-    const std::vector<std::string> joint_type{"sensor_msgs/JointState"};
-    requireTopic(bag_path, topics, cfg.topics.joints, joint_type, "joint states");
-    forEach<sensor_msgs::JointState>(*bag, bag_path, cfg.topics.joints,
-                                     [&](const sensor_msgs::JointState& m) {
-                                       legs.joints.push_back(mapper.joints(m));
-                                     });
-    orderByStamp(legs.joints, bag_path, cfg.topics.joints);
-    const bool has_forces = !cfg.topics.foot_forces.empty() && topics.count(cfg.topics.foot_forces);
-    const bool has_contacts = !cfg.topics.contacts.empty() && topics.count(cfg.topics.contacts);
-    if (!has_forces && !has_contacts) {
-      throw ParseError(bag_path, "neither the foot force topic '" + cfg.topics.foot_forces +
-                                     "' nor the contact topic '" + cfg.topics.contacts +
-                                     "' is in the bag; the bag has: " + listTopics(topics));
-    }
-    if (has_forces) {
-      requireTopic(bag_path, topics, cfg.topics.foot_forces, joint_type, "foot forces");
-      forEach<sensor_msgs::JointState>(*bag, bag_path, cfg.topics.foot_forces,
-                                       [&](const sensor_msgs::JointState& m) {
-                                         legs.forces.push_back(mapper.forces(m));
-                                       });
-      orderByStamp(legs.forces, bag_path, cfg.topics.foot_forces);
-    }
-    if (has_contacts) {
-      requireTopic(bag_path, topics, cfg.topics.contacts, joint_type, "contacts");
-      forEach<sensor_msgs::JointState>(*bag, bag_path, cfg.topics.contacts,
-                                       [&](const sensor_msgs::JointState& m) {
-                                         legs.contacts.push_back(mapper.contacts(m));
-                                       });
-      orderByStamp(legs.contacts, bag_path, cfg.topics.contacts);
-    }
-    if (legs.joints.empty()) throw ParseError(bag_path, "topic " + cfg.topics.joints + ": no messages");
-    source.legs = std::move(legs);
-  }
-
-  if (options.cameras) {
-    auto store = std::make_shared<FrameStore>();
-    store->path = bag_path;
-    std::map<TimeNs, rosbag::MessageInstance> right;
-    std::map<TimeNs, rosbag::MessageInstance> left;
-    try {
-      rosbag::View r_view(*bag, rosbag::TopicQuery(cfg.topics.cam1));
-      for (const rosbag::MessageInstance& m : r_view) right.emplace(imageStamp(m), m);
-      rosbag::View l_view(*bag, rosbag::TopicQuery(cfg.topics.cam0));
-      for (const rosbag::MessageInstance& m : l_view) left.emplace(imageStamp(m), m);
-    } catch (const std::exception& e) {
-      throw ParseError(bag_path, "image topics " + cfg.topics.cam0 + ", " + cfg.topics.cam1 +
-                                     ": cannot read a message: " + e.what());
-    }
-    std::size_t unpaired = 0;
-    for (const auto& [t, m] : left) {
-      const auto it = right.find(t);
-      if (it == right.end()) {
-        ++unpaired;
-        continue;
-      }
-      source.frame_stamps.push_back(t);
-      store->frames.emplace_back(m, it->second);
-    }
-    unpaired += right.size() - store->frames.size();
-    if (unpaired > 0) log::warn("{}: {} images without a partner of the same stamp", bag_path, unpaired);
-    source.frames_origin = bag_path + ":" + cfg.topics.cam0;
-    if (store->frames.empty()) {
-      throw ParseError(bag_path, "topics " + cfg.topics.cam0 + " and " + cfg.topics.cam1 +
-                                     ": no stereo pair with equal stamps");
-    }
-    store->bag = std::move(bag);
-    source.load_frame = [store](std::size_t k) {
-      const auto& [l, r] = store->frames[k];
-      return odometry::StereoPair{decode(l, store->path), decode(r, store->path)};
-    };
-  }
+  if (options.legs) source.legs = readLegs(*bag, bag_path, cfg, topics, std::move(*source.legs));
+  if (options.cameras) attachFrames(std::move(bag), bag_path, cfg, source);
   return source;
 }
 

@@ -62,6 +62,50 @@ YAML::Node entryNode(const EntryRef& e) {
   return e.index >= 0 ? YAML::Node(e.index) : YAML::Node(e.name);
 }
 
+/// The topics section: only known keys, each one replacing its default topic.
+void readTopics(const YamlNode& root, RosTopics& topics) {
+  const YamlNode t = root.child("topics");
+  if (!t.present()) return;
+  std::vector<std::string> topic_keys;
+  for (const auto& entry : kTopicKeys) topic_keys.emplace_back(entry.first);
+  allowOnly(t, topic_keys);
+  for (const auto& [key, field] : kTopicKeys) {
+    if (t.has(key)) topics.*field = name(t.child(key));
+  }
+}
+
+/// The foot_forces and contacts sections: all four legs or none, [fx, fy, fz] or [f] per leg.
+void readLegEntries(const YamlNode& root, RosConfig& cfg) {
+  for (const char* group : {"foot_forces", "contacts"}) {
+    const YamlNode g = root.child(group);
+    if (!g.present()) continue;
+    allowOnly(g, {"LF", "RF", "LH", "RH"});
+    for (int l = 0; l < kNumLegs; ++l) {
+      const std::string& leg = legNames()[static_cast<std::size_t>(l)];
+      if (!g.has(leg)) g.failKey(leg, "missing key (all four legs or none)");
+      const YamlNode value = g.child(leg);
+      if (std::string(group) == "contacts") {
+        cfg.contacts[static_cast<std::size_t>(l)] = entry(value);
+      } else {
+        auto e = entries(value);
+        if (e.size() != 1 && e.size() != 3) value.fail("expected [fx, fy, fz] or [f]");
+        cfg.foot_forces[static_cast<std::size_t>(l)] = std::move(e);
+      }
+    }
+  }
+}
+
+/// The calibration folder, relative to the config's folder unless absolute; it must exist.
+void readCalibrationDir(const YamlNode& root, const fs::path& folder, RosConfig& cfg) {
+  if (!root.has("calibration")) return;
+  const std::string dir = name(root.child("calibration"));
+  if (dir.empty()) return;
+  cfg.calibration_dir = fs::path(dir).is_absolute() ? dir : (folder / dir).lexically_normal().string();
+  if (!fs::is_directory(cfg.calibration_dir)) {
+    root.child("calibration").fail("no folder " + cfg.calibration_dir);
+  }
+}
+
 }  // namespace
 
 RosConfig defaultRosConfig() {
@@ -82,45 +126,14 @@ RosConfig loadRosConfig(const std::string& path) {
   if (root.isNull()) return cfg;
   allowOnly(root, {"topics", "joints", "foot_forces", "contacts", "calibration", "T_body_cam0",
                    "T_body_cam1", "robot", "frames"});
-  if (const YamlNode t = root.child("topics"); t.present()) {
-    std::vector<std::string> topic_keys;
-    for (const auto& entry : kTopicKeys) topic_keys.emplace_back(entry.first);
-    allowOnly(t, topic_keys);
-    for (const auto& [key, field] : kTopicKeys) {
-      if (t.has(key)) cfg.topics.*field = name(t.child(key));
-    }
-  }
+  readTopics(root, cfg.topics);
   if (const YamlNode j = root.child("joints"); j.present()) {
     allowOnly(j, {"names"});
     if (j.has("names")) cfg.joint_names = entries(j.child("names"));
   }
-  for (const char* group : {"foot_forces", "contacts"}) {
-    const YamlNode g = root.child(group);
-    if (!g.present()) continue;
-    allowOnly(g, {"LF", "RF", "LH", "RH"});
-    for (int l = 0; l < kNumLegs; ++l) {
-      const std::string& leg = legNames()[static_cast<std::size_t>(l)];
-      if (!g.has(leg)) g.failKey(leg, "missing key (all four legs or none)");
-      const YamlNode value = g.child(leg);
-      if (std::string(group) == "contacts") {
-        cfg.contacts[static_cast<std::size_t>(l)] = entry(value);
-      } else {
-        auto e = entries(value);
-        if (e.size() != 1 && e.size() != 3) value.fail("expected [fx, fy, fz] or [f]");
-        cfg.foot_forces[static_cast<std::size_t>(l)] = std::move(e);
-      }
-    }
-  }
+  readLegEntries(root, cfg);
   const fs::path folder = fs::absolute(fs::path(path)).parent_path();
-  if (root.has("calibration")) {
-    const std::string dir = name(root.child("calibration"));
-    if (!dir.empty()) {
-      cfg.calibration_dir = fs::path(dir).is_absolute() ? dir : (folder / dir).lexically_normal().string();
-      if (!fs::is_directory(cfg.calibration_dir)) {
-        root.child("calibration").fail("no folder " + cfg.calibration_dir);
-      }
-    }
-  }
+  readCalibrationDir(root, folder, cfg);
   cfg.T_body_cam0 = odometry::readBodyTransform(path, "T_body_cam0");
   cfg.T_body_cam1 = odometry::readBodyTransform(path, "T_body_cam1");
   if (root.has("robot")) {

@@ -92,6 +92,23 @@ PathPose BodyMotion::pathPose(double t_s) const {
   return {pp.p_world_m, pp.heading_rad};
 }
 
+void BodyMotion::addShocks(double t_s, Jet& px, Jet& py, Jet& pz, Jet& roll, Jet& pitch) const {
+  const double horizon = kShockHorizonDecays * profile_.shock_decay_s;
+  auto it = std::upper_bound(shocks_.begin(), shocks_.end(), t_s,
+                             [](double t, const Shock& sh) { return t < sh.t_s; });
+  while (it != shocks_.begin()) {
+    --it;
+    const double dt = t_s - it->t_s;
+    if (dt > horizon) break;
+    const Jet g = shockShape(dt);
+    px += it->accel_dir_world.x() * g;
+    py += it->accel_dir_world.y() * g;
+    pz += it->accel_dir_world.z() * g;
+    roll += it->roll_rate * g;
+    pitch += it->pitch_rate * g;
+  }
+}
+
 BodyState BodyMotion::state(double t_s) const {
   const Jet s = timing_.arcLength(t_s);
   const PathPoint pp = path_.at(s.v);
@@ -120,20 +137,7 @@ BodyState BodyMotion::state(double t_s) const {
   pz += heave;
 
   // Touchdown shocks still ringing at t.
-  const double horizon = kShockHorizonDecays * profile_.shock_decay_s;
-  auto it = std::upper_bound(shocks_.begin(), shocks_.end(), t_s,
-                             [](double t, const Shock& sh) { return t < sh.t_s; });
-  while (it != shocks_.begin()) {
-    --it;
-    const double dt = t_s - it->t_s;
-    if (dt > horizon) break;
-    const Jet g = shockShape(dt);
-    px += it->accel_dir_world.x() * g;
-    py += it->accel_dir_world.y() * g;
-    pz += it->accel_dir_world.z() * g;
-    roll += it->roll_rate * g;
-    pitch += it->pitch_rate * g;
-  }
+  addShocks(t_s, px, py, pz, roll, pitch);
 
   const Jet psi = psi_path + yaw;
   const Eigen::Matrix3d R_world_F = (Eigen::AngleAxisd(psi.v, Eigen::Vector3d::UnitZ()) *

@@ -66,6 +66,8 @@ class BodyMotion {
   Jet amplitudeFactor(Channel c, double t_s) const;
   /// g(t') of the shock model with the scale factors applied by the caller.
   Jet shockShape(double dt_s) const;
+  /// Adds the touchdown shocks still ringing at t_s to the position and to roll and pitch.
+  void addShocks(double t_s, Jet& px, Jet& py, Jet& pz, Jet& roll, Jet& pitch) const;
 
   MotionProfile profile_;
   Path path_;

@@ -186,11 +186,9 @@ void writeStereoPngs(const sim::StereoFrame& f, const fs::path& left, const fs::
   if (!right_ok) throw Error("cannot write " + right.string());
 }
 
-}  // namespace
-
-DatasetWriteSummary writeDataset(const sim::Generator& gen, const fs::path& seq_dir,
-                                 const DatasetWriteOptions& options) {
-  const fs::path mav = seq_dir / "mav0";
+/// Creates the mav0 sensor folders and writes the sensor files and body.yaml.
+void writeFoldersAndSensorFiles(const sim::Generator& gen, const fs::path& mav,
+                                const std::vector<SourceFile>& sources) {
   const bool images = gen.hasImages();
   std::error_code ec;
   for (const char* sub : {"imu0", "leg0", "state_groundtruth_estimate0"}) {
@@ -208,10 +206,82 @@ DatasetWriteSummary writeDataset(const sim::Generator& gen, const fs::path& seq_
   writeText(mav / "imu0" / "sensor.yaml", imuSensorYaml(gen));
   writeText(mav / "leg0" / "sensor.yaml", legSensorYaml(gen));
   writeText(mav / "state_groundtruth_estimate0" / "sensor.yaml", groundTruthSensorYaml(gen));
-  writeText(mav / "body.yaml", bodyYaml(gen, options.sources));
+  writeText(mav / "body.yaml", bodyYaml(gen, sources));
+}
+
+/// imu0/data.csv line: stamp, gyro, accel.
+void appendImuLine(CsvFile& csv, const ImuSample& imu) {
+  std::string& s = csv.buffer();
+  appendNumber(s, static_cast<std::int64_t>(imu.t_ns));
+  for (int a = 0; a < 3; ++a) comma(s, imu.gyro_rad_s[a]);
+  for (int a = 0; a < 3; ++a) comma(s, imu.accel_m_s2[a]);
+  csv.endLine();
+}
+
+/// leg0/joint_states.csv line: stamp, angles, velocities.
+void appendJointLine(CsvFile& csv, const JointState& js) {
+  std::string& s = csv.buffer();
+  appendNumber(s, static_cast<std::int64_t>(js.t_ns));
+  for (Eigen::Index i = 0; i < js.position_rad.size(); ++i) comma(s, js.position_rad[i]);
+  for (Eigen::Index i = 0; i < js.velocity_rad_s.size(); ++i) comma(s, js.velocity_rad_s[i]);
+  csv.endLine();
+}
+
+/// leg0/contacts.csv line: stamp, one 0/1 flag per leg.
+void appendContactLine(CsvFile& csv, const ContactState& cs) {
+  std::string& s = csv.buffer();
+  appendNumber(s, static_cast<std::int64_t>(cs.t_ns));
+  for (const bool c : cs.in_contact) s += c ? ",1" : ",0";
+  csv.endLine();
+}
+
+/// leg0/foot_forces.csv line: stamp, the body-frame force of each leg.
+void appendForceLine(CsvFile& csv, const FootForces& ff) {
+  std::string& s = csv.buffer();
+  appendNumber(s, static_cast<std::int64_t>(ff.t_ns));
+  for (const Eigen::Vector3d& f : ff.force_body_N) {
+    for (int a = 0; a < 3; ++a) comma(s, f[a]);
+  }
+  csv.endLine();
+}
+
+/// state_groundtruth_estimate0/data.csv line: stamp, p, q (wxyz), v, gyro and accel biases.
+void appendGroundTruthLine(CsvFile& csv, const GroundTruthState& gt) {
+  std::string& s = csv.buffer();
+  appendNumber(s, static_cast<std::int64_t>(gt.t_ns));
+  const Eigen::Vector3d& p = gt.T_world_body.translation();
+  const Eigen::Quaterniond& q = gt.T_world_body.quaternion();
+  for (int a = 0; a < 3; ++a) comma(s, p[a]);
+  comma(s, q.w());
+  comma(s, q.x());
+  comma(s, q.y());
+  comma(s, q.z());
+  for (int a = 0; a < 3; ++a) comma(s, gt.v_world_body[a]);
+  for (int a = 0; a < 3; ++a) comma(s, gt.gyro_bias_rad_s[a]);
+  for (int a = 0; a < 3; ++a) comma(s, gt.accel_bias_m_s2[a]);
+  csv.endLine();
+}
+
+/// Writes a frame's two PNGs and lists them in cam0/data.csv and cam1/data.csv.
+void writeFrame(const sim::StereoFrame& frame, const fs::path& mav, int png_compression,
+                std::unique_ptr<CsvFile> (&cam_csv)[2]) {
+  const std::string name = numberText(static_cast<std::int64_t>(frame.t_ns)) + ".png";
+  writeStereoPngs(frame, mav / "cam0" / "data" / name, mav / "cam1" / "data" / name, png_compression);
+  for (auto& csv : cam_csv) {
+    csv->buffer() += numberText(static_cast<std::int64_t>(frame.t_ns)) + "," + name;
+    csv->endLine();
+  }
+}
+
+}  // namespace
+
+DatasetWriteSummary writeDataset(const sim::Generator& gen, const fs::path& seq_dir,
+                                 const DatasetWriteOptions& options) {
+  const fs::path mav = seq_dir / "mav0";
+  writeFoldersAndSensorFiles(gen, mav, options.sources);
 
   std::unique_ptr<CsvFile> cam_csv[2];
-  if (images) {
+  if (gen.hasImages()) {
     for (int c = 0; c < 2; ++c) {
       cam_csv[c] = std::make_unique<CsvFile>(mav / ("cam" + std::to_string(c)) / "data.csv",
                                              "#timestamp [ns],filename");
@@ -229,54 +299,20 @@ DatasetWriteSummary writeDataset(const sim::Generator& gen, const fs::path& seq_
   double last_progress = 0.0;
   while (std::optional<sim::Measurement> m = stream.next()) {
     if (const auto* imu = std::get_if<ImuSample>(&*m)) {
-      std::string& s = imu_csv.buffer();
-      appendNumber(s, static_cast<std::int64_t>(imu->t_ns));
-      for (int a = 0; a < 3; ++a) comma(s, imu->gyro_rad_s[a]);
-      for (int a = 0; a < 3; ++a) comma(s, imu->accel_m_s2[a]);
-      imu_csv.endLine();
+      appendImuLine(imu_csv, *imu);
       ++summary.num_imu;
     } else if (const auto* frame = std::get_if<sim::StereoFrame>(&*m)) {
-      const std::string name = numberText(static_cast<std::int64_t>(frame->t_ns)) + ".png";
-      writeStereoPngs(*frame, mav / "cam0" / "data" / name, mav / "cam1" / "data" / name,
-                      options.png_compression);
-      for (auto& csv : cam_csv) {
-        csv->buffer() += numberText(static_cast<std::int64_t>(frame->t_ns)) + "," + name;
-        csv->endLine();
-      }
+      writeFrame(*frame, mav, options.png_compression, cam_csv);
       ++summary.num_frames;
     } else if (const auto* js = std::get_if<JointState>(&*m)) {
-      std::string& s = joint_csv.buffer();
-      appendNumber(s, static_cast<std::int64_t>(js->t_ns));
-      for (Eigen::Index i = 0; i < js->position_rad.size(); ++i) comma(s, js->position_rad[i]);
-      for (Eigen::Index i = 0; i < js->velocity_rad_s.size(); ++i) comma(s, js->velocity_rad_s[i]);
-      joint_csv.endLine();
+      appendJointLine(joint_csv, *js);
       ++summary.num_joint_states;
     } else if (const auto* cs = std::get_if<ContactState>(&*m)) {
-      std::string& s = contact_csv.buffer();
-      appendNumber(s, static_cast<std::int64_t>(cs->t_ns));
-      for (const bool c : cs->in_contact) s += c ? ",1" : ",0";
-      contact_csv.endLine();
+      appendContactLine(contact_csv, *cs);
     } else if (const auto* ff = std::get_if<FootForces>(&*m)) {
-      std::string& s = force_csv.buffer();
-      appendNumber(s, static_cast<std::int64_t>(ff->t_ns));
-      for (const Eigen::Vector3d& f : ff->force_body_N) {
-        for (int a = 0; a < 3; ++a) comma(s, f[a]);
-      }
-      force_csv.endLine();
+      appendForceLine(force_csv, *ff);
     } else if (const auto* gt = std::get_if<GroundTruthState>(&*m)) {
-      std::string& s = gt_csv.buffer();
-      appendNumber(s, static_cast<std::int64_t>(gt->t_ns));
-      const Eigen::Vector3d& p = gt->T_world_body.translation();
-      const Eigen::Quaterniond& q = gt->T_world_body.quaternion();
-      for (int a = 0; a < 3; ++a) comma(s, p[a]);
-      comma(s, q.w());
-      comma(s, q.x());
-      comma(s, q.y());
-      comma(s, q.z());
-      for (int a = 0; a < 3; ++a) comma(s, gt->v_world_body[a]);
-      for (int a = 0; a < 3; ++a) comma(s, gt->gyro_bias_rad_s[a]);
-      for (int a = 0; a < 3; ++a) comma(s, gt->accel_bias_m_s2[a]);
-      gt_csv.endLine();
+      appendGroundTruthLine(gt_csv, *gt);
       ++summary.num_ground_truth;
     }
     if (options.progress && stream.progress() >= last_progress + 0.01) {

@@ -37,6 +37,22 @@ std::vector<double> lowpassTaps(double cutoff_hz, double rate_hz, int half_width
 
 }  // namespace
 
+void ImuModel::drawBiasWalk(std::uint64_t seed) {
+  const std::size_t n = static_cast<std::size_t>(duration_ns_ / period_ns_) + 1;
+  bias_.resize(n);
+  Rng bias_rng(deriveSeed(seed, "imu.bias"));
+  const double sqrt_dt = std::sqrt(1.0 / config_.rate_hz);
+  bias_[0].gyro_rad_s = config_.gyro_bias_initial_rad_s;
+  bias_[0].accel_m_s2 = config_.accel_bias_initial_m_s2;
+  for (std::size_t k = 1; k < n; ++k) {
+    bias_[k] = bias_[k - 1];
+    for (int a = 0; a < 3; ++a)
+      bias_[k].gyro_rad_s[a] += config_.gyro_random_walk * sqrt_dt * bias_rng.normal();
+    for (int a = 0; a < 3; ++a)
+      bias_[k].accel_m_s2[a] += config_.accel_random_walk * sqrt_dt * bias_rng.normal();
+  }
+}
+
 ImuModel::ImuModel(const ImuConfig& config, TimeNs duration_ns,
                    std::vector<TimeNs> touchdown_times_ns, std::uint64_t seed)
     : config_(config), duration_ns_(duration_ns) {
@@ -57,20 +73,7 @@ ImuModel::ImuModel(const ImuConfig& config, TimeNs duration_ns,
   const int half_width = static_cast<int>(std::lround(config.lowpass_half_width_s * f_int));
   taps_ = lowpassTaps(config.lowpass_cutoff_hz, f_int, half_width);
 
-  // Bias random walk on the output grid.
-  const std::size_t n = static_cast<std::size_t>(duration_ns / period_ns_) + 1;
-  bias_.resize(n);
-  Rng bias_rng(deriveSeed(seed, "imu.bias"));
-  const double sqrt_dt = std::sqrt(1.0 / config.rate_hz);
-  bias_[0].gyro_rad_s = config.gyro_bias_initial_rad_s;
-  bias_[0].accel_m_s2 = config.accel_bias_initial_m_s2;
-  for (std::size_t k = 1; k < n; ++k) {
-    bias_[k] = bias_[k - 1];
-    for (int a = 0; a < 3; ++a)
-      bias_[k].gyro_rad_s[a] += config.gyro_random_walk * sqrt_dt * bias_rng.normal();
-    for (int a = 0; a < 3; ++a)
-      bias_[k].accel_m_s2[a] += config.accel_random_walk * sqrt_dt * bias_rng.normal();
-  }
+  drawBiasWalk(seed);
 
   // Touchdown vibration events.
   const TouchdownVibrationConfig& vib = config.vibration;

@@ -90,6 +90,8 @@ class ImuModel {
     double amplitude_m_s2 = 0.0;
     Eigen::Vector3d direction_body = Eigen::Vector3d::UnitZ();
   };
+  /// Draws the bias random walk on the output grid from the initial biases (stream "imu.bias").
+  void drawBiasWalk(std::uint64_t seed);
 
   ImuConfig config_;
   TimeNs duration_ns_ = 0;

@@ -111,26 +111,9 @@ Path::Path(const PathConfig& config) {
     throw InvalidArgument("path: curvature_ramp_m must be >= 0");
   }
   switch (config.shape) {
-    case PathShape::kSquare: {
-      requirePositive(config.square_side_m, "square_side_m");
-      requirePositive(config.square_corner_radius_m, "square_corner_radius_m");
-      const auto corner = turn(kPi / 2.0, config.square_corner_radius_m, config.curvature_ramp_m);
-      // A symmetric 90 deg turn from heading 0 moves by (d, d); the straight from the middle of an
-      // edge to the corner's start is then side/2 - d.
-      const double d = displacement(corner, 0.0).x();
-      const double half_edge = 0.5 * config.square_side_m - d;
-      if (!(half_edge > 0.0)) {
-        throw InvalidArgument("path: square corner radius too large for the side length");
-      }
-      segments_.push_back({half_edge, 0.0, 0.0});
-      for (int c = 0; c < 4; ++c) {
-        append(&segments_, corner);
-        segments_.push_back({c < 3 ? 2.0 * half_edge : half_edge, 0.0, 0.0});
-      }
-      p_start_ = Eigen::Vector2d(0.0, -0.5 * config.square_side_m);
-      heading_start_rad_ = 0.0;
+    case PathShape::kSquare:
+      buildSquare(config);
       break;
-    }
     case PathShape::kCircle: {
       requirePositive(config.circle_radius_m, "circle_radius_m");
       const double kappa = 1.0 / config.circle_radius_m;
@@ -139,31 +122,61 @@ Path::Path(const PathConfig& config) {
       heading_start_rad_ = 0.0;
       break;
     }
-    case PathShape::kFigure8: {
-      requirePositive(config.figure8_lobe_radius_m, "figure8_lobe_radius_m");
-      const double alpha = config.figure8_crossing_heading_rad;
-      if (!(alpha > 0.0 && alpha < kPi / 2.0)) {
-        throw InvalidArgument("path: figure8_crossing_heading_rad must be in (0, pi/2)");
-      }
-      // Each lobe turns by pi + 2 alpha. A symmetric lobe entered with heading alpha has its chord
-      // along the mid heading -pi/2; the crossing straights (length L, halves on either side of
-      // the origin) close the lobe when L sin(alpha) equals the chord length.
-      const double lobe_turn = kPi + 2.0 * alpha;
-      const auto right = turn(-lobe_turn, config.figure8_lobe_radius_m, config.curvature_ramp_m);
-      const auto left = turn(lobe_turn, config.figure8_lobe_radius_m, config.curvature_ramp_m);
-      const double chord = displacement(right, alpha).norm();
-      const double straight = chord / std::sin(alpha);
-      segments_.push_back({0.5 * straight, 0.0, 0.0});
-      append(&segments_, right);
-      segments_.push_back({straight, 0.0, 0.0});
-      append(&segments_, left);
-      segments_.push_back({0.5 * straight, 0.0, 0.0});
-      p_start_ = Eigen::Vector2d::Zero();
-      heading_start_rad_ = alpha;
+    case PathShape::kFigure8:
+      buildFigure8(config);
       break;
-    }
   }
+  indexSegments();
+  buildTable();
+  if ((knot_p_.back() - knot_p_.front()).norm() > kClosureTolM) {
+    throw InvalidArgument("path: lap does not close (internal error)");
+  }
+}
 
+void Path::buildSquare(const PathConfig& config) {
+  requirePositive(config.square_side_m, "square_side_m");
+  requirePositive(config.square_corner_radius_m, "square_corner_radius_m");
+  const auto corner = turn(kPi / 2.0, config.square_corner_radius_m, config.curvature_ramp_m);
+  // A symmetric 90 deg turn from heading 0 moves by (d, d); the straight from the middle of an
+  // edge to the corner's start is then side/2 - d.
+  const double d = displacement(corner, 0.0).x();
+  const double half_edge = 0.5 * config.square_side_m - d;
+  if (!(half_edge > 0.0)) {
+    throw InvalidArgument("path: square corner radius too large for the side length");
+  }
+  segments_.push_back({half_edge, 0.0, 0.0});
+  for (int c = 0; c < 4; ++c) {
+    append(&segments_, corner);
+    segments_.push_back({c < 3 ? 2.0 * half_edge : half_edge, 0.0, 0.0});
+  }
+  p_start_ = Eigen::Vector2d(0.0, -0.5 * config.square_side_m);
+  heading_start_rad_ = 0.0;
+}
+
+void Path::buildFigure8(const PathConfig& config) {
+  requirePositive(config.figure8_lobe_radius_m, "figure8_lobe_radius_m");
+  const double alpha = config.figure8_crossing_heading_rad;
+  if (!(alpha > 0.0 && alpha < kPi / 2.0)) {
+    throw InvalidArgument("path: figure8_crossing_heading_rad must be in (0, pi/2)");
+  }
+  // Each lobe turns by pi + 2 alpha. A symmetric lobe entered with heading alpha has its chord
+  // along the mid heading -pi/2; the crossing straights (length L, halves on either side of
+  // the origin) close the lobe when L sin(alpha) equals the chord length.
+  const double lobe_turn = kPi + 2.0 * alpha;
+  const auto right = turn(-lobe_turn, config.figure8_lobe_radius_m, config.curvature_ramp_m);
+  const auto left = turn(lobe_turn, config.figure8_lobe_radius_m, config.curvature_ramp_m);
+  const double chord = displacement(right, alpha).norm();
+  const double straight = chord / std::sin(alpha);
+  segments_.push_back({0.5 * straight, 0.0, 0.0});
+  append(&segments_, right);
+  segments_.push_back({straight, 0.0, 0.0});
+  append(&segments_, left);
+  segments_.push_back({0.5 * straight, 0.0, 0.0});
+  p_start_ = Eigen::Vector2d::Zero();
+  heading_start_rad_ = alpha;
+}
+
+void Path::indexSegments() {
   double s = 0.0;
   double heading = heading_start_rad_;
   for (const auto& g : segments_) {
@@ -173,10 +186,6 @@ Path::Path(const PathConfig& config) {
   }
   lap_length_m_ = s;
   lap_turn_rad_ = heading - heading_start_rad_;
-  buildTable();
-  if ((knot_p_.back() - knot_p_.front()).norm() > kClosureTolM) {
-    throw InvalidArgument("path: lap does not close (internal error)");
-  }
 }
 
 void Path::headingAt(double s_lap, double* heading, double* kappa, double* dkappa) const {

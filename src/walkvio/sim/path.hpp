@@ -82,6 +82,12 @@ class Path {
   /// Heading, curvature and its derivative at lap arc length s in [0, lap_length].
   void headingAt(double s_lap, double* heading, double* kappa, double* dkappa) const;
   void buildTable();
+  /// Rounded square: half edge, four (corner, edge) pairs, starting mid-edge at (0, -side/2).
+  void buildSquare(const PathConfig& config);
+  /// Figure eight: two lobes joined by straights that cross at the origin with heading alpha.
+  void buildFigure8(const PathConfig& config);
+  /// Start arc length and heading of every segment, the lap length and the lap turn.
+  void indexSegments();
 
   std::vector<CurvatureSegment> segments_;
   std::vector<SegmentStart> starts_;

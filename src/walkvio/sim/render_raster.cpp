@@ -76,6 +76,90 @@ void forEachSpan(const PreparedQuad& quad, const SampleBand& band, SpanFn&& span
   }
 }
 
+/// Projects the clipped polygon (out.count vertices) into sample coordinates and sets the rows
+/// it may cover; false if it lies outside the grid or covers no sample row.
+bool projectPolygon(const std::array<Eigen::Vector3d, 8>& clipped, const SampleGrid& grid, PreparedQuad& out) {
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  double y_min = x_min, y_max = -x_min;
+  for (int i = 0; i < out.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector3d& p = clipped[k];
+    out.px[k] = grid.fx * p.x() / p.z() + grid.cx;
+    out.py[k] = grid.fy * p.y() / p.z() + grid.cy;
+    x_min = std::min(x_min, out.px[k]);
+    x_max = std::max(x_max, out.px[k]);
+    y_min = std::min(y_min, out.py[k]);
+    y_max = std::max(y_max, out.py[k]);
+  }
+  if (x_max < 0.0 || x_min > grid.width || y_max < 0.0 || y_min > grid.height) return false;
+  out.row_begin = static_cast<int>(std::max(0.0, std::ceil(y_min)));
+  out.row_end = static_cast<int>(std::min(static_cast<double>(grid.height), std::ceil(y_max)));
+  return out.row_begin < out.row_end;
+}
+
+/// scale (a . d) as an affine function of the sample position, d = ((x - cx) / fx, (y - cy) / fy, 1);
+/// with a = n and scale = 1/c it is 1/z = (n . d) / c.
+Affine rayAffine(const Eigen::Vector3d& a, double scale, const SampleGrid& grid) {
+  return Affine{scale * a.x() / grid.fx, scale * a.y() / grid.fy,
+                scale * (a.z() - a.x() * grid.cx / grid.fx - a.y() * grid.cy / grid.fy)};
+}
+
+/// Sets out.s, out.t (needs out.w) and the mip level coefficients out.lod_k, out.lod_gamma.
+void setTextureCoefficients(const Quad& quad, const Texture& texture, double c, const Eigen::Vector3d& p0_cam,
+                            const Eigen::Vector3d& u_cam, const Eigen::Vector3d& v_cam, const SampleGrid& grid,
+                            const RasterSettings& settings, PreparedQuad& out) {
+  // s w = k (u . d) + ks w, with ks = s0 - k u . p0 reduced modulo the texture size (the
+  // texture wraps with that period at every level), which keeps the float values small.
+  const double k = quad.texels_per_m;
+  const double size = static_cast<double>(texture.size());
+  const Eigen::Vector3d u_unit = u_cam.normalized();
+  const Eigen::Vector3d v_unit = v_cam.normalized();
+  const double ks = std::fmod(quad.texel_offset.x() - k * u_unit.dot(p0_cam), size);
+  const double kt = std::fmod(quad.texel_offset.y() - k * v_unit.dot(p0_cam), size);
+  const Affine su = rayAffine(u_unit, k, grid);
+  const Affine tv = rayAffine(v_unit, k, grid);
+  out.s = Affine{su.dx + ks * out.w.dx, su.dy + ks * out.w.dy, su.c + ks * out.w.c};
+  out.t = Affine{tv.dx + kt * out.w.dx, tv.dy + kt * out.w.dy, tv.c + kt * out.w.c};
+  const double abs_c = -c;
+  const double beta = settings.lod_anisotropy;
+  out.lod_k = static_cast<float>(0.5 * std::log2(k * k / (grid.fx * grid.fy * abs_c)) - 0.5 * beta * std::log2(abs_c) +
+                                 settings.lod_bias);
+  out.lod_gamma = static_cast<float>(1.5 + 0.5 * beta);
+}
+
+/// Draws a plain (untextured) quad: its shaded grey wherever it is nearer.
+void drawPlainQuad(const PreparedQuad& quad, SampleBand& band) {
+  const int width = band.width;
+  const auto wx = static_cast<float>(quad.w.dx);
+  const auto rowOffset = [&](int y) { return static_cast<std::ptrdiff_t>(y - band.row_begin) * width; };
+  const std::uint8_t grey = quad.plain_grey;
+  forEachSpan(quad, band, [&](int y, int x_begin, int x_end) {
+    const auto row_w = static_cast<float>(quad.w.dy * y + quad.w.c);
+    float* z_row = band.inv_depth + rowOffset(y);
+    std::uint8_t* g_row = band.grey + rowOffset(y);
+    for (int x = x_begin; x < x_end; ++x) {
+      const float wz = row_w + wx * static_cast<float>(x);
+      if (wz > z_row[x]) {
+        z_row[x] = wz;
+        g_row[x] = grey;
+      }
+    }
+  });
+}
+
+/// Fills the per-level texel pointers, log2 sizes and 2^-level scales; returns the last level used.
+int mipTables(const Texture& texture, std::array<const std::uint8_t*, 16>& level, std::array<int, 16>& log2_size,
+              std::array<float, 16>& scale) {
+  const int max_level = std::min(texture.levels(), static_cast<int>(level.size())) - 1;
+  for (int l = 0; l <= max_level; ++l) {
+    const auto i = static_cast<std::size_t>(l);
+    level[i] = texture.level(l);
+    log2_size[i] = texture.sizeLog2() - l;
+    scale[i] = std::ldexp(1.0f, -l);
+  }
+  return max_level;
+}
+
 }  // namespace
 
 std::optional<PreparedQuad> prepareQuad(const Quad& quad, const Texture* texture, int shade_q8,
@@ -94,87 +178,29 @@ std::optional<PreparedQuad> prepareQuad(const Quad& quad, const Texture* texture
   PreparedQuad out;
   out.count = clipNear(corners, settings.near_m, clipped);
   if (out.count == 0) return std::nullopt;
-  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
-  double y_min = x_min, y_max = -x_min;
-  for (int i = 0; i < out.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const Eigen::Vector3d& p = clipped[k];
-    out.px[k] = grid.fx * p.x() / p.z() + grid.cx;
-    out.py[k] = grid.fy * p.y() / p.z() + grid.cy;
-    x_min = std::min(x_min, out.px[k]);
-    x_max = std::max(x_max, out.px[k]);
-    y_min = std::min(y_min, out.py[k]);
-    y_max = std::max(y_max, out.py[k]);
-  }
-  if (x_max < 0.0 || x_min > grid.width || y_max < 0.0 || y_min > grid.height) return std::nullopt;
-  out.row_begin = static_cast<int>(std::max(0.0, std::ceil(y_min)));
-  out.row_end = static_cast<int>(std::min(static_cast<double>(grid.height), std::ceil(y_max)));
-  if (out.row_begin >= out.row_end) return std::nullopt;
-
-  // 1/z = (n . d) / c with d = ((x - cx) / fx, (y - cy) / fy, 1).
-  const auto rayAffine = [&](const Eigen::Vector3d& a, double scale) {
-    return Affine{scale * a.x() / grid.fx, scale * a.y() / grid.fy,
-                  scale * (a.z() - a.x() * grid.cx / grid.fx - a.y() * grid.cy / grid.fy)};
-  };
-  out.w = rayAffine(n_cam, 1.0 / c);
+  if (!projectPolygon(clipped, grid, out)) return std::nullopt;
+  out.w = rayAffine(n_cam, 1.0 / c, grid);
   out.shade_q8 = shade_q8;
   out.plain_grey = static_cast<std::uint8_t>((quad.albedo * shade_q8 + 128) >> 8);
   if (texture == nullptr) return out;
 
-  // s w = k (u . d) + ks w, with ks = s0 - k u . p0 reduced modulo the texture size (the
-  // texture wraps with that period at every level), which keeps the float values small.
+  setTextureCoefficients(quad, *texture, c, p0_cam, u_cam, v_cam, grid, settings, out);
   out.texture = texture;
-  const double k = quad.texels_per_m;
-  const double size = static_cast<double>(texture->size());
-  const Eigen::Vector3d u_unit = u_cam.normalized();
-  const Eigen::Vector3d v_unit = v_cam.normalized();
-  const double ks = std::fmod(quad.texel_offset.x() - k * u_unit.dot(p0_cam), size);
-  const double kt = std::fmod(quad.texel_offset.y() - k * v_unit.dot(p0_cam), size);
-  const Affine su = rayAffine(u_unit, k);
-  const Affine tv = rayAffine(v_unit, k);
-  out.s = Affine{su.dx + ks * out.w.dx, su.dy + ks * out.w.dy, su.c + ks * out.w.c};
-  out.t = Affine{tv.dx + kt * out.w.dx, tv.dy + kt * out.w.dy, tv.c + kt * out.w.c};
-  const double abs_c = -c;
-  const double beta = settings.lod_anisotropy;
-  out.lod_k = static_cast<float>(0.5 * std::log2(k * k / (grid.fx * grid.fy * abs_c)) - 0.5 * beta * std::log2(abs_c) +
-                                 settings.lod_bias);
-  out.lod_gamma = static_cast<float>(1.5 + 0.5 * beta);
   return out;
 }
 
 void drawQuad(const PreparedQuad& quad, SampleBand& band) {
+  if (quad.texture == nullptr) {
+    drawPlainQuad(quad, band);
+    return;
+  }
   const int width = band.width;
   const auto wx = static_cast<float>(quad.w.dx);
   const auto rowOffset = [&](int y) { return static_cast<std::ptrdiff_t>(y - band.row_begin) * width; };
-
-  if (quad.texture == nullptr) {
-    const std::uint8_t grey = quad.plain_grey;
-    forEachSpan(quad, band, [&](int y, int x_begin, int x_end) {
-      const auto row_w = static_cast<float>(quad.w.dy * y + quad.w.c);
-      float* z_row = band.inv_depth + rowOffset(y);
-      std::uint8_t* g_row = band.grey + rowOffset(y);
-      for (int x = x_begin; x < x_end; ++x) {
-        const float wz = row_w + wx * static_cast<float>(x);
-        if (wz > z_row[x]) {
-          z_row[x] = wz;
-          g_row[x] = grey;
-        }
-      }
-    });
-    return;
-  }
-
-  const Texture& texture = *quad.texture;
   std::array<const std::uint8_t*, 16> level{};
   std::array<int, 16> log2_size{};
   std::array<float, 16> scale{};  // 2^-level
-  const int max_level = std::min(texture.levels(), static_cast<int>(level.size())) - 1;
-  for (int l = 0; l <= max_level; ++l) {
-    const auto i = static_cast<std::size_t>(l);
-    level[i] = texture.level(l);
-    log2_size[i] = texture.sizeLog2() - l;
-    scale[i] = std::ldexp(1.0f, -l);
-  }
+  const int max_level = mipTables(*quad.texture, level, log2_size, scale);
   const float lod_k = quad.lod_k;
   const float lod_gamma = quad.lod_gamma;
   const int shade_q8 = quad.shade_q8;
