@@ -25,13 +25,14 @@ done
 #  - a commit id is a free-standing 7-40 character hex word holding both a digit and a letter
 #    a-f: not part of a longer word, a number, a path or a colour, so decimal figures, hex
 #    constants such as 0x9e3779b97f4a7c15 and mantissas such as 4.76187114e-01 do not match.
-#  - a temporary path is allowed as the value of a VINS-Fusion config's output_path (a test input).
+#  - a scratch-folder path (/tm[p]/) is allowed as the value of a VINS-Fusion config's output_path
+#    (a test input).
 patterns=(
   'session number|\b[Ss]ession [0-9]'
   'issue number|\b[Ii]ssues? [0-9]'
   'issue reference|(?<!reset )(?:^|(?<=[\s(\[]))#[0-9]{1,5}(?![0-9A-Za-z_])'
-  'design section|\b[Dd]esign (?:sections?\b|[0-9])'
-  'temporary path|(?<!output_path: \\")/tmp/'
+  'reference to an absent design document|\b[Dd]esig[n] (?:sections?\b|[0-9])'
+  'scratch-folder path|(?<!output_path: \\")/tm[p]/'
   'commit id|(?<![\w.\-/#])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*[0-9])[0-9a-f]{7,40}(?![\w+\-]|\.\w)'
   'target remark|\btarget (?:met|missed)\b'
   'machine description|\b(?:CI|idle) machine\b'

@@ -3,8 +3,6 @@
 // and errors naming the file, the key path and the line.
 
 #include <gtest/gtest.h>
-#include <spdlog/sinks/ostream_sink.h>
-#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <functional>
@@ -12,31 +10,15 @@
 #include <sstream>
 #include <string>
 
-#include "../support/fixtures.hpp"
+#include "support/fixtures.hpp"
+#include "support/log_capture.hpp"
 #include "walkvio/core/errors.hpp"
 #include "walkvio/io/yaml_reader.hpp"
 
 namespace walkvio::io {
 namespace {
 
-/// Collects the log output while alive (restores the default logger afterwards).
-class LogCapture {
- public:
-  LogCapture() : previous_(spdlog::default_logger()) {
-    auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(text_);
-    auto logger = std::make_shared<spdlog::logger>("capture", sink);
-    logger->set_level(spdlog::level::debug);
-    spdlog::set_default_logger(logger);
-  }
-  ~LogCapture() { spdlog::set_default_logger(previous_); }
-  LogCapture(const LogCapture&) = delete;
-  LogCapture& operator=(const LogCapture&) = delete;
-  std::string text() const { return text_.str(); }
-
- private:
-  std::ostringstream text_;
-  std::shared_ptr<spdlog::logger> previous_;
-};
+using walkvio::testing::LogCapture;
 
 /// Runs `read`, which must throw a ConfigError for `key`; returns its message.
 std::string configError(const std::function<void()>& read, const std::string& key) {

@@ -2,38 +2,20 @@
 // value the file is read over stays, and a warning names the file, the line and the key.
 
 #include <gtest/gtest.h>
-#include <spdlog/sinks/ostream_sink.h>
-#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
-#include "../support/fixtures.hpp"
+#include "support/fixtures.hpp"
+#include "support/log_capture.hpp"
 #include "walkvio/odometry/config_loader.hpp"
 
 namespace walkvio::odometry {
 namespace {
 
-/// Collects the log output while alive (restores the default logger afterwards).
-class LogCapture {
- public:
-  LogCapture() : previous_(spdlog::default_logger()) {
-    auto logger = std::make_shared<spdlog::logger>(
-        "capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(text_));
-    logger->set_level(spdlog::level::debug);
-    spdlog::set_default_logger(logger);
-  }
-  ~LogCapture() { spdlog::set_default_logger(previous_); }
-  LogCapture(const LogCapture&) = delete;
-  LogCapture& operator=(const LogCapture&) = delete;
-  std::string text() const { return text_.str(); }
-
- private:
-  std::ostringstream text_;
-  std::shared_ptr<spdlog::logger> previous_;
-};
+using walkvio::testing::LogCapture;
 
 std::string writeConfig(const std::string& name, const std::string& text) {
   const auto path = testing::makeTempDir("cfg_null_" + name) / name;
