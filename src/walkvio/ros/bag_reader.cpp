@@ -234,21 +234,22 @@ odometry::LegSource readLegs(rosbag::Bag& bag, const std::string& bag_path, cons
                                    "' nor the contact topic '" + cfg.topics.contacts +
                                    "' is in the bag; the bag has: " + listTopics(topics));
   }
+  // One JointState topic into a stamped record list (checked type, stamps in order).
+  const auto readJointStateTopic = [&](const std::string& topic, const char* what, auto& out,
+                                       auto convert) {
+    requireTopic(bag_path, topics, topic, joint_type, what);
+    forEach<sensor_msgs::JointState>(bag, bag_path, topic, [&](const sensor_msgs::JointState& m) {
+      out.push_back(convert(m));
+    });
+    orderByStamp(out, bag_path, topic);
+  };
   if (has_forces) {
-    requireTopic(bag_path, topics, cfg.topics.foot_forces, joint_type, "foot forces");
-    forEach<sensor_msgs::JointState>(bag, bag_path, cfg.topics.foot_forces,
-                                     [&](const sensor_msgs::JointState& m) {
-                                       legs.forces.push_back(mapper.forces(m));
-                                     });
-    orderByStamp(legs.forces, bag_path, cfg.topics.foot_forces);
+    readJointStateTopic(cfg.topics.foot_forces, "foot forces", legs.forces,
+                        [&](const sensor_msgs::JointState& m) { return mapper.forces(m); });
   }
   if (has_contacts) {
-    requireTopic(bag_path, topics, cfg.topics.contacts, joint_type, "contacts");
-    forEach<sensor_msgs::JointState>(bag, bag_path, cfg.topics.contacts,
-                                     [&](const sensor_msgs::JointState& m) {
-                                       legs.contacts.push_back(mapper.contacts(m));
-                                     });
-    orderByStamp(legs.contacts, bag_path, cfg.topics.contacts);
+    readJointStateTopic(cfg.topics.contacts, "contacts", legs.contacts,
+                        [&](const sensor_msgs::JointState& m) { return mapper.contacts(m); });
   }
   if (legs.joints.empty()) throw ParseError(bag_path, "topic " + cfg.topics.joints + ": no messages");
   return legs;
